@@ -1,0 +1,108 @@
+"""The agent plug-in API: ``Agent``, ``Observation``, ``AgentRoute`` (and ``Control``).
+
+A plug-in is a class with::
+
+    setup(config_path)        once, before the first route (config_path may be None)
+    sensors() -> list[str]    names of the sensors it wants; only those are rendered
+    set_route(route)          at the start of each route: the sparse plan (GPS + world + commands)
+    run_step(obs) -> Control  every tick (20 Hz)
+    destroy()                 once, at the end
+
+Plug-ins never import libsumo.  Frames: world = SUMO network frame (x east, y north, m);
+ego frame = x forward, y left, m, origin at the ego's box centre.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, ClassVar, Mapping
+
+import numpy as np
+
+from ctxdrive_sumo.control import Control
+
+if TYPE_CHECKING:
+    from ctxdrive_sumo.routes.plan import RoutePlan
+    from ctxdrive_sumo.sim.snapshot import WorldSnapshot
+    from ctxdrive_sumo.world.map import WorldMap
+
+
+@dataclass(frozen=True, eq=False)
+class AgentRoute:
+    """What an agent is told about its route (Leaderboard ``set_global_plan``).
+
+    Attributes:
+        route_id: the route's id.
+        gps: (M, 3) latitude deg, longitude deg, altitude m of the sparse plan.
+        world_xyz: (M, 3) the same points in the world frame, m.
+        commands: (M,) int RoadOption of each point.
+        dense: the full dense plan, only for privileged agents (None otherwise).
+        world: the static map, only for privileged agents (None otherwise).
+    """
+
+    route_id: str
+    gps: np.ndarray
+    world_xyz: np.ndarray
+    commands: np.ndarray
+    dense: "RoutePlan | None" = None
+    world: "WorldMap | None" = None
+
+
+@dataclass(frozen=True, eq=False)
+class Observation:
+    """What an agent sees at one tick.
+
+    Attributes:
+        tick: integer tick index since the route started; time_s = tick * 0.05.
+        speed_mps: forward speed (the Leaderboard speedometer).
+        gps: (3,) latitude deg, longitude deg, altitude m (noise-free).
+        compass_rad: heading as CARLA's IMU compass: 0 = north, clockwise, in [0, 2*pi).
+        target_point: (2,) the next route target in the ego frame (x forward, y left), m.
+        target_point_world: (3,) the same point in the world frame, m.
+        command: int RoadOption of the target point (1 left, 2 right, 3 straight, 4 follow, 5/6 lane change).
+        sensors: sensor name -> array, for the names the agent declared.
+        privileged: the world snapshot, only for agents with ``privileged = True``.
+    """
+
+    tick: int
+    time_s: float
+    speed_mps: float
+    gps: np.ndarray
+    compass_rad: float
+    target_point: np.ndarray
+    target_point_world: np.ndarray
+    command: int
+    sensors: Mapping[str, np.ndarray] = field(default_factory=dict)
+    privileged: "WorldSnapshot | None" = None
+
+
+def yaw_to_compass(yaw_rad: float) -> float:
+    """World yaw (rad, CCW from east) -> CARLA compass (rad, clockwise from north, [0, 2*pi))."""
+    return (math.pi / 2.0 - yaw_rad) % (2.0 * math.pi)
+
+
+class Agent:
+    """Base class for agents.  Subclasses override ``run_step`` and what else they need.
+
+    Set the class attribute ``privileged = True`` to receive the world snapshot in
+    ``Observation.privileged`` and the dense plan and static map in ``AgentRoute``.
+    """
+
+    privileged: ClassVar[bool] = False
+
+    def setup(self, config_path: str | None) -> None:
+        """Called once before the first route; ``config_path`` is ``--agent-config`` or None."""
+
+    def sensors(self) -> list[str]:
+        """Names of the sensors to render each tick (see ctxdrive_sumo.sensors)."""
+        return []
+
+    def set_route(self, route: AgentRoute) -> None:
+        """Called at the start of every route."""
+
+    def run_step(self, obs: Observation) -> Control:
+        raise NotImplementedError
+
+    def destroy(self) -> None:
+        """Called once after the last route."""

@@ -1,0 +1,293 @@
+"""The privileged expert (autopilot): the default agent and the data-collection driver.
+
+It reads the world snapshot, the dense route and the static map, and drives like a
+careful human:
+
+* lateral: pure pursuit on the dense route (look-ahead grows with speed);
+* speed: the lane's speed limit capped at ``cruise_speed_mps``, slower in junctions
+  and curves (lateral-acceleration bound), and a comfortable braking profile to every
+  stop point ahead;
+* traffic lights: stops at the stop line on red and on yellow (unless it can no longer
+  stop comfortably on yellow); never enters a junction on red;
+* stop signs: comes to a full stop (< 0.1 m/s) at the line, then proceeds;
+* right of way: yields to vehicles SUMO gives priority over the ego at the next junction
+  (``WorldSnapshot.junction_foes``), and does not enter a junction whose exit is blocked;
+* vehicles and pedestrians: forecasts every nearby actor at constant velocity over
+  ``hazard_horizon_s`` and brakes before the point where a forecast box would enter the
+  ego's swept corridor along the route; follows a leader with a kinematic gap law.
+
+All positions: world frame (SUMO network, metres); arc lengths ``s`` along the dense plan.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ctxdrive_sumo.agents.api import Agent, AgentRoute, Observation
+from ctxdrive_sumo.control import Control
+from ctxdrive_sumo.sim.dynamics import EgoVehicleSpec
+from ctxdrive_sumo.sim.snapshot import WorldSnapshot
+
+_RED = frozenset("rRu")
+_YELLOW = frozenset("yY")
+
+
+@dataclass(frozen=True)
+class ExpertConfig:
+    """The expert's driving style (speeds m/s, accelerations m/s^2, distances m, times s)."""
+
+    cruise_speed_mps: float = 8.0
+    junction_speed_mps: float = 5.5
+    max_lat_accel_mps2: float = 2.0
+    accel_mps2: float = 1.5
+    comfort_decel_mps2: float = 2.5
+    hard_decel_mps2: float = 6.0  # the most it brakes for a yellow light before going through
+    stop_margin_m: float = 1.0  # front bumper stops this far before a stop line
+    gap_m: float = 2.5  # bumper-to-bumper gap kept to a stopped actor
+    time_headway_s: float = 1.0
+    hazard_horizon_s: float = 3.0
+    hazard_step_s: float = 0.5
+    lateral_margin_m: float = 0.4
+    yield_window_s: float = 3.0  # a priority foe arriving within (ego clear time + this) is waited for
+    deadlock_after_s: float = 20.0  # stop yielding to SUMO foes after waiting this long
+    stop_sign_wait_s: float = 1.0  # standstill at a stop sign before proceeding
+    spec: EgoVehicleSpec = field(default_factory=EgoVehicleSpec)
+
+    def __post_init__(self):
+        if min(self.cruise_speed_mps, self.comfort_decel_mps2, self.accel_mps2, self.hazard_step_s) <= 0:
+            raise ValueError("ExpertConfig speeds, accelerations and steps must be positive")
+
+
+def _segment_project(points: np.ndarray, poly: np.ndarray, poly_s: np.ndarray):
+    """Project points (P, 2) onto a polyline (M, 2) with arc lengths (M,): returns (s (P,), dist (P,))."""
+    a, b = poly[:-1], poly[1:]
+    ab = b - a
+    denom = np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-12)
+    ap = points[:, None, :] - a[None, :, :]
+    t = np.clip(np.einsum("pij,ij->pi", ap, ab) / denom, 0.0, 1.0)
+    closest = a[None] + t[..., None] * ab[None]
+    d2 = np.sum((points[:, None, :] - closest) ** 2, axis=-1)
+    j = np.argmin(d2, axis=1)
+    rows = np.arange(len(points))
+    s = poly_s[j] + t[rows, j] * np.sqrt(denom[j])
+    return s, np.sqrt(d2[rows, j])
+
+
+class ExpertAgent(Agent):
+    """Privileged rule-based driver (see module docstring)."""
+
+    privileged = True
+
+    def __init__(self, config: ExpertConfig | None = None):
+        self.config = config or ExpertConfig()
+        self._route: AgentRoute | None = None
+
+    # -- route set-up ---------------------------------------------------------------------
+    def set_route(self, route: AgentRoute) -> None:
+        if route.dense is None or route.world is None:
+            raise ValueError("the expert is privileged and needs the dense plan and the map")
+        cfg, plan, world = self.config, route.dense, route.world
+        self._route = route
+        self._xy = plan.xyz[:, :2].copy()
+        self._s = plan.s_m
+        self._index = 0
+        speed = np.array([min(cfg.cruise_speed_mps, world.lanes[lid].speed_mps) for lid in plan.lane_ids])
+        internal = np.array([world.lanes[lid].is_internal for lid in plan.lane_ids])
+        speed = np.where(internal, np.minimum(speed, cfg.junction_speed_mps), speed)
+        curvature = self._curvature(plan.yaw, plan.s_m)
+        self._v_limit = np.minimum(speed, np.sqrt(cfg.max_lat_accel_mps2 / np.maximum(curvature, 1e-4)))
+        # junction entries: (s of the stop line, link, index into plan.links)
+        self._entries = [(float(plan.s_m[i]), link) for i, link in zip(plan.link_start_index, plan.links)]
+        self._exits = [float(plan.s_m[min(len(plan.s_m) - 1, i + self._link_len(plan, k))])
+                       for k, i in enumerate(plan.link_start_index)]
+        self._stopped_at: set[int] = set()  # entries whose stop sign was honoured
+        self._stop_timer = 0.0
+        self._wait_time = 0.0
+
+    @staticmethod
+    def _link_len(plan, k: int) -> int:
+        start = int(plan.link_start_index[k])
+        link = plan.links[k]
+        n = start
+        while n < len(plan.lane_ids) and plan.lane_ids[n] in link.via_lanes:
+            n += 1
+        return max(0, n - start)
+
+    @staticmethod
+    def _curvature(yaw: np.ndarray, s: np.ndarray, span_m: float = 4.0) -> np.ndarray:
+        """|d yaw / d s| smoothed over about ``span_m`` (1/m)."""
+        dyaw = np.abs(np.angle(np.exp(1j * np.diff(yaw))))
+        ds = np.maximum(np.diff(s), 1e-3)
+        k = np.concatenate([dyaw / ds, [0.0]])
+        n = max(1, int(span_m))
+        return np.convolve(k, np.ones(n) / n, mode="same")
+
+    # -- per tick ---------------------------------------------------------------------------
+    def run_step(self, obs: Observation) -> Control:
+        snap = obs.privileged
+        if snap is None or self._route is None:
+            raise RuntimeError("the expert needs set_route() and a privileged observation")
+        cfg = self.config
+        ego = snap.ego
+        s_ego = self._locate(ego.xy)
+        v = max(0.0, ego.speed_mps)
+        s_front = s_ego + 0.5 * ego.length
+        limits = [self._profile_speed(s_ego, v)]
+        limits.append(self._light_and_stop_speed(snap, s_front, v))
+        hazard_v, blocking = self._actor_speed(snap, s_ego, s_front, v)
+        limits.append(hazard_v)
+        yield_v = self._yield_speed(snap, s_front, v)
+        self._wait_time = self._wait_time + snap.step_length_s if (v < 0.1 and yield_v < 0.1) else 0.0
+        if self._wait_time < cfg.deadlock_after_s:
+            limits.append(yield_v)
+        target = max(0.0, min(limits))
+        steer = self._steer(ego, s_ego, v)
+        return self._longitudinal(target, v, steer)
+
+    def _locate(self, xy: np.ndarray) -> float:
+        """Arc length of the ego on the plan; the search only moves forward (within a window)."""
+        lo = max(0, self._index - 5)
+        hi = min(len(self._xy), self._index + 60)
+        seg = self._xy[lo:hi]
+        s, _ = _segment_project(np.asarray(xy, dtype=np.float64)[None], seg, self._s[lo:hi])
+        s = float(s[0])
+        self._index = int(np.searchsorted(self._s, s, side="right") - 1)
+        return s
+
+    def _steer(self, ego, s_ego: float, v: float) -> float:
+        spec = self.config.spec
+        look = float(np.clip(3.0 + 0.6 * v, 4.0, 12.0))
+        s_aim = min(s_ego + look, float(self._s[-1]))
+        aim = np.array([np.interp(s_aim, self._s, self._xy[:, 0]), np.interp(s_aim, self._s, self._xy[:, 1])])
+        d = aim - ego.xy
+        c, s = math.cos(ego.yaw), math.sin(ego.yaw)
+        x, y = d[0] * c + d[1] * s, -d[0] * s + d[1] * c
+        if s_aim >= self._s[-1] - 1e-6 and x < 1.0:
+            return 0.0
+        curvature = 2.0 * y / max(x * x + y * y, 1e-6)
+        delta = math.atan(spec.wheelbase_m * curvature)
+        return float(np.clip(-delta / spec.max_steer_rad, -1.0, 1.0))
+
+    def _profile_speed(self, s_ego: float, v: float) -> float:
+        """Fastest speed now from which every limit ahead can be met at comfortable braking."""
+        b = self.config.comfort_decel_mps2
+        reach = v * v / (2 * b) + 10.0
+        i0 = self._index
+        i1 = int(np.searchsorted(self._s, s_ego + reach))
+        ahead = slice(i0, max(i0 + 1, i1))
+        d = np.maximum(self._s[ahead] - s_ego, 0.0)
+        return float(np.min(np.sqrt(self._v_limit[ahead] ** 2 + 2 * b * d)))
+
+    def _stop_speed(self, distance_m: float) -> float:
+        """Speed from which the front stops within ``distance_m`` at comfortable braking."""
+        return math.sqrt(2.0 * self.config.comfort_decel_mps2 * max(0.0, distance_m))
+
+    def _light_and_stop_speed(self, snap: WorldSnapshot, s_front: float, v: float) -> float:
+        cfg = self.config
+        for k, (s_line, link) in enumerate(self._entries):
+            if s_line < s_front - 0.5:
+                continue  # already past this stop line: committed
+            if s_line - s_front > 80.0:
+                break
+            dist = s_line - cfg.stop_margin_m - s_front
+            state = snap.tls_states.get(link.tls_id, "")[link.tls_index:link.tls_index + 1] if link.tls_id else ""
+            if state and state in _RED:
+                return self._stop_speed(dist)
+            if state and state in _YELLOW:
+                needed = v * v / (2 * max(dist, 0.1))
+                return v if needed > cfg.hard_decel_mps2 else self._stop_speed(dist)
+            if link.is_stop or state == "s":
+                if k in self._stopped_at:
+                    continue
+                if v < 0.05 and dist < 3.0:
+                    self._stop_timer += snap.step_length_s
+                    if self._stop_timer >= cfg.stop_sign_wait_s:
+                        self._stopped_at.add(k)
+                        self._stop_timer = 0.0
+                        continue
+                return self._stop_speed(dist)
+            return math.inf  # the next junction is free of lights and signs
+        return math.inf
+
+    def _yield_speed(self, snap: WorldSnapshot, s_front: float, v: float) -> float:
+        """Stop before the next junction entry while SUMO says a foe with priority is coming."""
+        cfg = self.config
+        if not snap.junction_foes:
+            return math.inf
+        speeds = dict(zip(snap.actors.ids, snap.actors.speed))
+        entry = next(((s, link) for s, link in self._entries if s >= s_front - 0.5), None)
+        if entry is None:
+            return math.inf
+        s_line, link = entry
+        for foe in snap.junction_foes:
+            if not foe.ego_must_yield or foe.ego_lane not in link.via_lanes:
+                continue
+            v_foe = float(speeds.get(foe.foe_id, 0.0))
+            if v_foe < 0.5 and foe.foe_dist_m > 3.0:
+                continue  # it is waiting (for its light, or for us)
+            t_foe = foe.foe_dist_m / max(v_foe, 0.5)
+            t_ego_clear = foe.ego_exit_dist_m / max(v, 3.0)
+            if t_foe < t_ego_clear + cfg.yield_window_s and foe.foe_exit_dist_m > 0:
+                return self._stop_speed(s_line - cfg.stop_margin_m - s_front)
+        return math.inf
+
+    def _actor_speed(self, snap: WorldSnapshot, s_ego: float, s_front: float, v: float):
+        """Speed limit from forecast actors; also whether something blocks the corridor now."""
+        cfg, actors, ego = self.config, snap.actors, snap.ego
+        if len(actors) == 0:
+            return math.inf, False
+        reach = max(25.0, v * cfg.hazard_horizon_s + v * v / (2 * cfg.comfort_decel_mps2) + 10.0)
+        i0 = max(0, self._index)
+        i1 = min(len(self._s), int(np.searchsorted(self._s, s_ego + reach)) + 1)
+        if i1 - i0 < 2:
+            return math.inf, False
+        poly, poly_s = self._xy[i0:i1], self._s[i0:i1]
+        near = np.hypot(*(actors.xy - ego.xy).T) < reach + 10.0
+        if not near.any():
+            return math.inf, False
+        idx = np.flatnonzero(near)
+        times = np.arange(0.0, cfg.hazard_horizon_s + 1e-9, cfg.hazard_step_s)
+        heading = np.stack([np.cos(actors.yaw[idx]), np.sin(actors.yaw[idx])], axis=-1)
+        pts = actors.xy[idx][:, None, :] + actors.speed[idx][:, None, None] * times[None, :, None] * heading[:, None]
+        s, dist = _segment_project(pts.reshape(-1, 2), poly, poly_s)
+        s, dist = s.reshape(len(idx), len(times)), dist.reshape(len(idx), len(times))
+        path_yaw = np.interp(s, self._s, np.unwrap(self._route.dense.yaw))
+        rel = actors.yaw[idx][:, None] - path_yaw
+        half_len = 0.5 * actors.length[idx][:, None]
+        half_wid = 0.5 * actors.width[idx][:, None]
+        lateral_extent = np.abs(np.sin(rel)) * half_len + np.abs(np.cos(rel)) * half_wid
+        along_extent = np.abs(np.cos(rel)) * half_len + np.abs(np.sin(rel)) * half_wid
+        inside = (dist < 0.5 * ego.width + lateral_extent + cfg.lateral_margin_m) & (s > s_front - 0.5) & \
+            (s < poly_s[-1] - 1e-6)
+        limit, blocking = math.inf, False
+        for a, row in enumerate(inside):
+            if not row.any():
+                continue
+            k = int(np.argmax(row))
+            gap = s[a, k] - along_extent[a, k] - s_front - cfg.gap_m
+            v_par = float(actors.speed[idx[a]] * math.cos(rel[a, 0]))
+            if k == 0:
+                blocking = True
+                if v_par > 0.5 and abs(math.cos(rel[a, 0])) > 0.7:  # a leader: keep a time gap
+                    limit = min(limit, math.sqrt(max(0.0, v_par * v_par + 2 * cfg.comfort_decel_mps2 *
+                                                     (gap - cfg.time_headway_s * v))))
+                else:
+                    limit = min(limit, self._stop_speed(gap))
+                continue
+            t_arrive = max(0.0, s[a, k] - along_extent[a, k] - s_front) / max(v, 1.0)
+            if t_arrive > times[k] - 1.5:
+                limit = min(limit, self._stop_speed(gap))
+        return limit, blocking
+
+    def _longitudinal(self, target: float, v: float, steer: float) -> Control:
+        cfg, spec = self.config, self.config.spec
+        if target < 0.05 and v < 0.5:
+            return Control.clipped(steer=steer, throttle=0.0, brake=1.0)
+        accel = float(np.clip(1.2 * (target - v), -spec.max_brake_mps2, cfg.accel_mps2))
+        resist = spec.rolling_mps2 + spec.drag_per_m * v * v if v > 0 else 0.0
+        if accel >= -resist:
+            return Control.clipped(steer=steer, throttle=(accel + resist) / spec.max_accel_mps2, brake=0.0)
+        return Control.clipped(steer=steer, throttle=0.0, brake=(-accel - resist) / spec.max_brake_mps2)

@@ -1,0 +1,184 @@
+"""The closed-loop episode.  The runner drives; hooks (callbacks) do all I/O.
+
+One tick (DESIGN.md):
+1. snapshot of the world at tick t (subscriptions, one call site: ``SumoSession.snapshot``);
+2. render the sensors the agent declared; build the Observation;
+3. ``agent.run_step(obs) -> Control``;
+4. integrate the ego dynamics and ``moveToXY`` the ego;
+5. the monitor judges the snapshot of tick t;
+6. ``simulationStep``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+from dataclasses import dataclass, field
+from typing import Callable, Sequence
+
+import numpy as np
+
+from ctxdrive_sumo.agents.api import AgentRoute, Observation, yaw_to_compass
+from ctxdrive_sumo.control import Control
+from ctxdrive_sumo.errors import SimulationError
+from ctxdrive_sumo.frames import world_to_ego
+from ctxdrive_sumo.hooks import Callback, RouteStart, RunInfo, StepInfo
+from ctxdrive_sumo.routes.gps import world_to_gps
+from ctxdrive_sumo.routes.plan import RoutePlan
+from ctxdrive_sumo.routes.target import TargetPlannerConfig, TargetPointPlanner
+from ctxdrive_sumo.scenario import Scenario
+from ctxdrive_sumo.sim.dynamics import EgoVehicleSpec, step_bicycle
+from ctxdrive_sumo.sim.session import SessionConfig, SumoSession
+from ctxdrive_sumo.sim.snapshot import WorldSnapshot
+from ctxdrive_sumo.world.map import WorldMap
+
+STATUS_AGENT_CRASHED = "Failed - Agent crashed"
+STATUS_SIM_CRASHED = "Failed - Simulation crashed"
+
+
+def route_timeout_s(plan: RoutePlan) -> float:
+    """Leaderboard 1.0 route timeout: int(0.8 s/m x dense route length + 5 s)."""
+    return float(int(0.8 * plan.length_m + 5.0))
+
+
+@dataclass(frozen=True)
+class EpisodeConfig:
+    """Per-route settings shared by all routes of a run."""
+
+    ego: EgoVehicleSpec = field(default_factory=EgoVehicleSpec)
+    target_planner: TargetPlannerConfig = field(default_factory=TargetPlannerConfig)
+    gui: bool = False
+    context_radius_m: float = 80.0
+
+
+@dataclass(frozen=True)
+class RouteOutcome:
+    """How an episode ended, before scoring: the monitor's record plus run-level facts."""
+
+    record: object
+    ticks: int
+    wall_time_s: float
+    agent_time_s: float
+
+
+def agent_route(plan: RoutePlan, world: WorldMap, privileged: bool) -> AgentRoute:
+    return AgentRoute(route_id=plan.route_id, gps=plan.sparse.gps, world_xyz=plan.sparse.xyz,
+                      commands=plan.sparse.options, dense=plan if privileged else None,
+                      world=world if privileged else None)
+
+
+def build_observation(snap: WorldSnapshot, planner: TargetPointPlanner, world: WorldMap,
+                      sensors: dict, privileged: bool) -> Observation:
+    ego = snap.ego
+    target, command = planner.update(ego.xy)
+    return Observation(
+        tick=snap.tick, time_s=snap.time_s, speed_mps=ego.speed_mps,
+        gps=world_to_gps(world, [[ego.xy[0], ego.xy[1], ego.z]])[0], compass_rad=yaw_to_compass(ego.yaw),
+        target_point=world_to_ego(target[:2], ego.xy, ego.yaw), target_point_world=np.asarray(target),
+        command=command, sensors=sensors, privileged=snap if privileged else None)
+
+
+def _call(callbacks: Sequence[Callback], name: str, *args) -> None:
+    for cb in callbacks:
+        getattr(cb, name)(*args)
+
+
+def run_episode(scenario: Scenario, world: WorldMap, route: RouteStart, agent, monitor, sensor_suite,
+                callbacks: Sequence[Callback], config: EpisodeConfig, seed: int) -> RouteOutcome:
+    """Drive one route to its end; returns the monitor's record and timing.
+
+    An exception from ``agent.run_step`` ends the route as "Failed - Agent crashed"; a
+    SUMO failure as "Failed - Simulation crashed".  KeyboardInterrupt propagates (the
+    route is then not recorded, so ``--resume`` runs it again).
+    """
+    privileged = bool(getattr(agent, "privileged", False))
+    dt = scenario.step_length_s
+    session = SumoSession(scenario, SessionConfig(seed=seed, gui=config.gui, junction_foes=privileged,
+                                                  context_radius_m=config.context_radius_m), config.ego)
+    planner = TargetPointPlanner(route.plan.sparse, config.target_planner)
+    wall0 = time.perf_counter()
+    agent_time, tick, status, snap = 0.0, 0, None, None
+    max_ticks = int(round((route.timeout_s + 60.0) / dt))  # hard stop should a monitor never end it
+    try:
+        session.start()
+        session.step()  # let SUMO insert the initial background population
+        ego = session.spawn_ego(route.plan)
+        session.step()  # the ego is inserted by this step
+        if hasattr(agent, "set_route"):
+            agent.set_route(agent_route(route.plan, world, privileged))
+        control = Control()
+        while True:
+            snap = session.snapshot(tick, ego, control)
+            sensors = sensor_suite.render(snap) if sensor_suite is not None else {}
+            obs = build_observation(snap, planner, world, sensors, privileged)
+            t0 = time.perf_counter()
+            try:
+                control = agent.run_step(obs)
+                if not isinstance(control, Control):
+                    raise TypeError(f"run_step returned {type(control).__name__}, not Control")
+            except Exception:  # the agent's fault: the route is scored as reached
+                status = STATUS_AGENT_CRASHED
+                break
+            finally:
+                agent_time += time.perf_counter() - t0
+            verdict = monitor.update(snap)
+            if callbacks:
+                _call(callbacks, "on_step", StepInfo(route, snap, obs, control, verdict.events,
+                                                     verdict.route_completion_pct, time.perf_counter() - wall0))
+            if verdict.done or tick >= max_ticks:
+                break
+            ego = step_bicycle(ego, control, config.ego, dt)
+            session.apply_ego(ego)
+            session.step()
+            tick += 1
+    except SimulationError:
+        status = STATUS_SIM_CRASHED
+    except KeyboardInterrupt:
+        raise
+    except Exception as exc:  # libsumo raises its own TraCIException types
+        if type(exc).__module__.split(".")[0] in ("libsumo", "traci"):
+            status = STATUS_SIM_CRASHED
+        else:
+            raise
+    finally:
+        session.close()
+    record = monitor.finish(snap, status_override=status)
+    return RouteOutcome(record=record, ticks=tick, wall_time_s=time.perf_counter() - wall0, agent_time_s=agent_time)
+
+
+def run_routes(run: RunInfo, scenario: Scenario, world: WorldMap, plans: Sequence[RoutePlan], agent,
+               make_monitor: Callable[[WorldMap, RoutePlan], object],
+               make_sensors: Callable[[WorldMap], object] | None, callbacks: Sequence[Callback],
+               config: EpisodeConfig, done: set[tuple[str, int]] = frozenset(),
+               finalize: Callable[[RouteStart, RouteOutcome], object] = lambda r, o: o.record) -> list:
+    """Run every (route, repetition) not in ``done``; returns the finished records in run order.
+
+    ``finalize(route, outcome)`` turns an outcome into the record handed to ``on_route_end``
+    (the CLI adds run-level columns there).  Repetition r runs with SUMO seed ``run.seed + r``.
+    """
+    records = []
+    sensor_suite = make_sensors(world) if make_sensors is not None else None
+    _call(callbacks, "on_run_start", run)
+    index = 0
+    for rep in range(run.repetitions):
+        for plan in plans:
+            route = RouteStart(run=run, route_id=plan.route_id, repetition=rep, index=index, plan=plan,
+                               world=world, timeout_s=route_timeout_s(plan))
+            index += 1
+            if (plan.route_id, rep) in done:
+                continue
+            _call(callbacks, "on_route_start", route)
+            monitor = make_monitor(world, plan)
+            outcome = run_episode(scenario, world, route, agent, monitor, sensor_suite, callbacks, config,
+                                  seed=run.seed + rep)
+            record = finalize(route, outcome)
+            records.append(record)
+            _call(callbacks, "on_route_end", route, record)
+    _call(callbacks, "on_run_end", run, records)
+    return records
+
+
+def replace_fields(record, **fields):
+    """``dataclasses.replace`` that ignores fields the record does not have."""
+    names = {f.name for f in dataclasses.fields(record)}
+    return dataclasses.replace(record, **{k: v for k, v in fields.items() if k in names})

@@ -1,0 +1,240 @@
+"""The SUMO session: the only module that talks to libsumo (or to traci for sumo-gui).
+
+One session drives one route: it starts SUMO on the scenario's sumocfg with a
+seed, inserts the ego as a SUMO vehicle of a dedicated type (so background
+traffic sees and follows it), moves it every tick with ``moveToXY(keepRoute=2)``
+from the ego dynamics, and turns each tick into a frozen
+:class:`~ctxdrive_sumo.sim.snapshot.WorldSnapshot` from subscriptions (a context
+subscription around the ego for vehicles and persons, one per traffic light),
+never by polling actors one by one.
+"""
+
+from __future__ import annotations
+
+import math
+import shutil
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import sumo
+
+from ctxdrive_sumo.control import Control
+from ctxdrive_sumo.errors import SimulationError
+from ctxdrive_sumo.frames import centre_to_front, front_to_centre, sumo_angle_to_yaw, yaw_to_sumo_angle
+from ctxdrive_sumo.routes.plan import RoutePlan
+from ctxdrive_sumo.scenario import Scenario
+from ctxdrive_sumo.sim.dynamics import EgoDynamicsState, EgoVehicleSpec
+from ctxdrive_sumo.sim.snapshot import Actors, ActorKind, EgoState, JunctionFoe, WorldSnapshot
+
+EGO_ID = "ego"
+EGO_TYPE = "ctxdrive_ego"
+EGO_ROUTE = "ctxdrive_ego_route"
+
+_KIND_OF_VCLASS = {
+    "pedestrian": ActorKind.PEDESTRIAN, "bicycle": ActorKind.BICYCLE, "moped": ActorKind.MOTORCYCLE,
+    "motorcycle": ActorKind.MOTORCYCLE, "truck": ActorKind.TRUCK, "trailer": ActorKind.TRUCK,
+    "bus": ActorKind.TRUCK, "coach": ActorKind.TRUCK, "delivery": ActorKind.TRUCK,
+}
+
+
+@dataclass(frozen=True)
+class SessionConfig:
+    """How SUMO is run.
+
+    Attributes:
+        seed: SUMO's random seed (overrides the sumocfg's).
+        gui: run sumo-gui through traci instead of libsumo, camera following the ego.
+        context_radius_m: actors within this distance of the ego are in the snapshot.
+        junction_foes: include SUMO's junction-conflict list for the ego (privileged agents).
+        junction_lookahead_m: how far ahead along its route the ego's conflicts are looked up.
+        clear_start_m: background vehicles closer than this to the ego's start are removed.
+    """
+
+    seed: int = 0
+    gui: bool = False
+    context_radius_m: float = 80.0
+    junction_foes: bool = False
+    junction_lookahead_m: float = 60.0
+    clear_start_m: float = 6.0
+
+    def __post_init__(self):
+        if self.context_radius_m <= 0 or self.junction_lookahead_m <= 0:
+            raise ValueError("SessionConfig radii must be positive")
+
+
+def _api(gui: bool):
+    if gui:
+        try:
+            import traci  # noqa: PLC0415 - optional, only for --gui
+        except ImportError:
+            raise SimulationError("--gui needs traci: pip install 'ctxdrive-sumo[gui]'") from None
+        return traci
+    import libsumo  # noqa: PLC0415 - imported on first use so importing sim/ stays cheap
+    return libsumo
+
+
+class SumoSession:
+    """One SUMO simulation for one route.  Use as a context manager; ``close`` is idempotent."""
+
+    def __init__(self, scenario: Scenario, config: SessionConfig, ego_spec: EgoVehicleSpec):
+        self.scenario = scenario
+        self.config = config
+        self.ego_spec = ego_spec
+        self._api = None
+        self._type_cache: dict[str, tuple[float, float, float, int]] = {}
+        self._tls_ids: tuple[str, ...] = ()
+
+    # -- life cycle ---------------------------------------------------------------------
+    def __enter__(self) -> "SumoSession":
+        self.start()
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    def start(self) -> None:
+        api = _api(self.config.gui)
+        binary = Path(sumo.SUMO_HOME) / "bin" / ("sumo-gui" if self.config.gui else "sumo")
+        cmd = [str(binary), "-c", str(self.scenario.cfg_path), "--seed", str(self.config.seed),
+               "--step-length", str(self.scenario.step_length_s), "--no-step-log", "true",
+               "--no-warnings", "true", "--duration-log.disable", "true"]
+        if self.config.gui:
+            cmd += ["--start", "true", "--quit-on-end", "true"]
+            if not shutil.which(str(binary)):
+                raise SimulationError(f"sumo-gui not found at {binary}")
+        try:
+            api.start(cmd)
+        except Exception as exc:
+            raise SimulationError(f"SUMO failed to start on {self.scenario.cfg_path}: {exc}") from None
+        self._api = api
+        C = api.constants if hasattr(api, "constants") else api
+        self._C = C
+        self._tls_ids = tuple(api.trafficlight.getIDList())
+        for tls in self._tls_ids:
+            api.trafficlight.subscribe(tls, [C.TL_RED_YELLOW_GREEN_STATE])
+
+    def close(self) -> None:
+        if self._api is not None:
+            api, self._api = self._api, None
+            try:
+                api.close()
+            except Exception:  # already closed or crashed: nothing left to release
+                pass
+
+    # -- the ego ------------------------------------------------------------------------
+    def spawn_ego(self, plan: RoutePlan) -> EgoDynamicsState:
+        """Insert the ego at the plan's first point, heading along the lane, at rest."""
+        api, C, spec = self._api, self._C, self.ego_spec
+        if EGO_TYPE not in api.vehicletype.getIDList():
+            api.vehicletype.copy("DEFAULT_VEHTYPE", EGO_TYPE)
+            api.vehicletype.setVehicleClass(EGO_TYPE, "passenger")
+            api.vehicletype.setLength(EGO_TYPE, spec.length_m)
+            api.vehicletype.setWidth(EGO_TYPE, spec.width_m)
+            api.vehicletype.setHeight(EGO_TYPE, spec.height_m)
+            api.vehicletype.setColor(EGO_TYPE, (230, 30, 30, 255))
+            api.vehicletype.setShapeClass(EGO_TYPE, "passenger/sedan")
+        api.route.add(EGO_ROUTE, list(plan.edges))
+        x, y, _ = plan.xyz[0]
+        yaw = float(plan.yaw[0])
+        self._clear_start(x, y)
+        first_lane = plan.lane_ids[0]
+        api.vehicle.add(EGO_ID, EGO_ROUTE, typeID=EGO_TYPE, depart="now",
+                        departLane=str(first_lane.rsplit("_", 1)[1]), departSpeed="0", arrivalPos="max")
+        api.vehicle.setSpeedMode(EGO_ID, 0)
+        api.vehicle.setLaneChangeMode(EGO_ID, 0)
+        state = EgoDynamicsState(x=float(x), y=float(y), yaw=yaw)
+        self.apply_ego(state)
+        api.vehicle.subscribe(EGO_ID, [C.VAR_POSITION3D, C.VAR_LANE_ID, C.VAR_LANEPOSITION])
+        r = self.config.context_radius_m
+        api.vehicle.subscribeContext(EGO_ID, C.CMD_GET_VEHICLE_VARIABLE, r, [
+            C.VAR_POSITION3D, C.VAR_ANGLE, C.VAR_SPEED, C.VAR_TYPE, C.VAR_LANE_ID, C.VAR_LANEPOSITION,
+            C.VAR_SIGNALS])
+        api.vehicle.subscribeContext(EGO_ID, C.CMD_GET_PERSON_VARIABLE, r, [
+            C.VAR_POSITION3D, C.VAR_ANGLE, C.VAR_SPEED, C.VAR_TYPE, C.VAR_LANE_ID, C.VAR_LANEPOSITION,
+            C.VAR_VEHICLE])
+        if self.config.gui:
+            api.gui.trackVehicle("View #0", EGO_ID)
+            api.gui.setZoom("View #0", 800)
+        return state
+
+    def _clear_start(self, x: float, y: float) -> None:
+        """Remove background vehicles that would overlap the ego's start box."""
+        api, r = self._api, self.config.clear_start_m
+        for vid in api.vehicle.getIDList():
+            px, py = api.vehicle.getPosition(vid)
+            if math.hypot(px - x, py - y) < r + self.ego_spec.length_m:
+                api.vehicle.remove(vid)
+
+    def apply_ego(self, state: EgoDynamicsState) -> None:
+        """Move the SUMO ego to the dynamics pose (moveToXY takes the front bumper and a SUMO angle)."""
+        fx, fy = centre_to_front((state.x, state.y), state.yaw, self.ego_spec.length_m)
+        self._api.vehicle.moveToXY(EGO_ID, "", -1, float(fx), float(fy), yaw_to_sumo_angle(state.yaw),
+                                   keepRoute=2)
+        if self.config.gui:
+            self._api.vehicle.setSpeed(EGO_ID, max(0.0, state.speed_mps))
+
+    def step(self) -> None:
+        try:
+            self._api.simulationStep()
+        except Exception as exc:
+            raise SimulationError(f"SUMO step failed: {exc}") from None
+
+    # -- the snapshot -------------------------------------------------------------------
+    def snapshot(self, tick: int, ego: EgoDynamicsState, control: Control) -> WorldSnapshot:
+        api, C, spec = self._api, self._C, self.ego_spec
+        sub = api.vehicle.getSubscriptionResults(EGO_ID)
+        if not sub:
+            raise SimulationError("the ego vehicle left the SUMO simulation")
+        z = float(sub[C.VAR_POSITION3D][2])
+        ego_state = EgoState(
+            xy=np.array([ego.x, ego.y]), z=z, yaw=ego.yaw, speed_mps=ego.speed_mps, accel_mps2=ego.accel_mps2,
+            steer_rad=ego.steer_rad, length=spec.length_m, width=spec.width_m, height=spec.height_m,
+            lane_id=sub[C.VAR_LANE_ID], lane_pos=float(sub[C.VAR_LANEPOSITION]), control=control)
+        tls = {tid: res[C.TL_RED_YELLOW_GREEN_STATE] for tid, res in api.trafficlight.getAllSubscriptionResults().items()}
+        foes = self._junction_foes() if self.config.junction_foes else ()
+        return WorldSnapshot(tick=tick, step_length_s=self.scenario.step_length_s, ego=ego_state,
+                             actors=self._actors(), tls_states=tls, junction_foes=foes)
+
+    def _type(self, type_id: str) -> tuple[float, float, float, int]:
+        info = self._type_cache.get(type_id)
+        if info is None:
+            vt = self._api.vehicletype
+            vclass = vt.getVehicleClass(type_id)
+            info = (vt.getLength(type_id), vt.getWidth(type_id), vt.getHeight(type_id),
+                    int(_KIND_OF_VCLASS.get(vclass, ActorKind.CAR)))
+            self._type_cache[type_id] = info
+        return info
+
+    def _actors(self) -> Actors:
+        C = self._C
+        results = self._api.vehicle.getContextSubscriptionResults(EGO_ID)
+        rows = []
+        for aid, res in results.items():
+            if aid == EGO_ID:
+                continue
+            is_person = C.VAR_VEHICLE in res
+            if is_person and res[C.VAR_VEHICLE]:
+                continue  # riding in a vehicle
+            length, width, height, kind = self._type(res[C.VAR_TYPE])
+            if is_person:
+                kind = int(ActorKind.PEDESTRIAN)
+            x, y, z = res[C.VAR_POSITION3D]
+            rows.append((aid, res[C.VAR_TYPE], kind, x, y, z, res[C.VAR_ANGLE], res[C.VAR_SPEED], length, width,
+                         height, res[C.VAR_LANE_ID], res[C.VAR_LANEPOSITION], 0 if is_person else res[C.VAR_SIGNALS]))
+        if not rows:
+            return Actors.empty()
+        rows.sort(key=lambda r: r[0])  # deterministic order
+        cols = list(zip(*rows))
+        yaw = sumo_angle_to_yaw(np.array(cols[6]))
+        front = np.stack([cols[3], cols[4]], axis=-1)
+        length = np.array(cols[8])
+        vehicle = np.array(cols[2]) != int(ActorKind.PEDESTRIAN)
+        centre = np.where(vehicle[:, None], front_to_centre(front, yaw, length), front)
+        rows = [(r[0], r[1], r[2], centre[i, 0], centre[i, 1], r[5], yaw[i], *r[7:]) for i, r in enumerate(rows)]
+        return Actors.from_rows(rows)
+
+    def _junction_foes(self) -> tuple[JunctionFoe, ...]:
+        foes = self._api.vehicle.getJunctionFoes(EGO_ID, self.config.junction_lookahead_m)
+        return tuple(JunctionFoe(f.foeId, f.egoDist, f.foeDist, f.egoExitDist, f.foeExitDist, f.egoLane,
+                                 f.foeLane, bool(f.egoResponse), bool(f.foeResponse)) for f in foes)

@@ -1,0 +1,37 @@
+"""Shared fixtures: small real SUMO networks (see tests/nets.py)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from tests import nets
+
+REPO = Path(__file__).resolve().parents[1]
+SHARED = REPO.parent / "shared"
+
+
+@pytest.fixture(scope="session")
+def net_dir(tmp_path_factory) -> Path:
+    return tmp_path_factory.mktemp("nets")
+
+
+@pytest.fixture(scope="session")
+def straight_net(net_dir) -> Path:
+    return nets.build_straight(net_dir)
+
+
+@pytest.fixture(scope="session")
+def cross_net(net_dir) -> Path:
+    return nets.build_cross(net_dir)
+
+
+@pytest.fixture(scope="session")
+def stop_net(net_dir) -> Path:
+    return nets.build_cross(net_dir, junction_type="allway_stop", name="stopcross")
+
+
+@pytest.fixture(scope="session")
+def grid_net(net_dir) -> Path:
+    return nets.build_grid(net_dir)
