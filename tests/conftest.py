@@ -23,6 +23,12 @@ def straight_net(net_dir) -> Path:
 
 
 @pytest.fixture(scope="session")
+def lane_net(net_dir) -> Path:
+    """A 500 m road with one lane each way (y = -1.6 eastbound)."""
+    return nets.build_straight(net_dir, lanes=1, name="onelane", length_m=500.0)
+
+
+@pytest.fixture(scope="session")
 def cross_net(net_dir) -> Path:
     return nets.build_cross(net_dir)
 

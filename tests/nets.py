@@ -37,17 +37,17 @@ def _netconvert(folder: Path, name: str, extra: list[str] = ()) -> Path:
     return out
 
 
-def build_straight(folder: Path) -> Path:
-    """A 300 m two-way road along +x (W(0,0) -> E(300,0)), 2 lanes each way, 50 km/h, sidewalks."""
-    _write(folder / "straight.nod.xml", """<nodes>
+def build_straight(folder: Path, lanes: int = 2, name: str = "straight", length_m: float = 300.0) -> Path:
+    """A two-way road along +x (W(0,0) -> E(length,0)), ``lanes`` lanes each way, 50 km/h, sidewalks."""
+    _write(folder / f"{name}.nod.xml", f"""<nodes>
   <node id="W" x="0" y="0" type="priority"/>
-  <node id="E" x="300" y="0" type="priority"/>
+  <node id="E" x="{length_m}" y="0" type="priority"/>
 </nodes>""")
-    _write(folder / "straight.edg.xml", """<edges>
-  <edge id="WE" from="W" to="E" numLanes="2" speed="13.89" sidewalkWidth="2.0"/>
-  <edge id="EW" from="E" to="W" numLanes="2" speed="13.89" sidewalkWidth="2.0"/>
+    _write(folder / f"{name}.edg.xml", f"""<edges>
+  <edge id="WE" from="W" to="E" numLanes="{lanes}" speed="13.89" sidewalkWidth="2.0"/>
+  <edge id="EW" from="E" to="W" numLanes="{lanes}" speed="13.89" sidewalkWidth="2.0"/>
 </edges>""")
-    return _netconvert(folder, "straight")
+    return _netconvert(folder, name)
 
 
 def build_cross(folder: Path, junction_type: str = "traffic_light", name: str = "cross") -> Path:

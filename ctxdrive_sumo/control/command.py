@@ -10,8 +10,8 @@ from dataclasses import dataclass
 class Control:
     """Steer in [-1, 1] (+1 = full right, as in CARLA), throttle and brake in [0, 1].
 
-    ``reverse`` selects reverse gear (the throttle then drives backwards); the ego
-    model honours it only when reversing is enabled in its config.
+    ``reverse`` selects reverse gear (the throttle then drives backwards); without it
+    the ego never moves backwards.
     Out-of-range values are rejected, NaN included, so a broken agent fails loudly.
     """
 

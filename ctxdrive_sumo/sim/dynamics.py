@@ -28,6 +28,8 @@ class EgoVehicleSpec:
     Longitudinal: acceleration = max_accel * throttle - rolling - drag * v^2;
     full brake decelerates at max_brake.  With these numbers throttle 0.21 holds
     7 m/s, throttle 0.75 tops out near 15 m/s, and full throttle near 17 m/s.
+    The ego never moves backwards unless the Control asks for reverse (then at most
+    ``max_reverse_mps``).
     """
 
     length_m: float = 4.90
@@ -40,7 +42,6 @@ class EgoVehicleSpec:
     rolling_mps2: float = 0.15
     drag_per_m: float = 0.012
     max_reverse_mps: float = 3.0
-    allow_reverse: bool = False
 
     def __post_init__(self):
         for name in ("length_m", "width_m", "height_m", "wheelbase_m", "max_steer_rad",
@@ -67,7 +68,7 @@ def step_bicycle(state: EgoDynamicsState, control: Control, spec: EgoVehicleSpec
     """Advance the kinematic bicycle (reference point: the box centre, mid-wheelbase) by ``dt_s``."""
     delta = -control.steer * spec.max_steer_rad
     v = state.speed_mps
-    reverse = control.reverse and spec.allow_reverse
+    reverse = control.reverse
     drive = spec.max_accel_mps2 * control.throttle * (-1.0 if reverse else 1.0)
     resist = spec.rolling_mps2 + spec.drag_per_m * v * v if abs(v) > 1e-6 else 0.0
     brake = spec.max_brake_mps2 * control.brake + resist
@@ -76,7 +77,10 @@ def step_bicycle(state: EgoDynamicsState, control: Control, spec: EgoVehicleSpec
     v_new = v + (drive - direction * brake) * dt_s
     if v_new * direction < 0:
         v_new = 0.0
-    v_new = max(v_new, -spec.max_reverse_mps) if reverse else max(v_new, 0.0)
+    if reverse:
+        v_new = max(v_new, -spec.max_reverse_mps)
+    elif v >= 0:
+        v_new = max(v_new, 0.0)  # forward gear never starts rolling backwards
     beta = math.atan(0.5 * math.tan(delta))  # slip angle at the centre (lr = L / 2)
     v_mid = 0.5 * (v + v_new)
     yaw = state.yaw + v_mid / (0.5 * spec.wheelbase_m) * math.sin(beta) * dt_s

@@ -1,0 +1,152 @@
+"""``sumo-eval``: evaluate an agent on a scenario's routes, Leaderboard 1.0 style.
+
+    sumo-eval scenarios/town05_long.sumocfg                      # the expert on all ten routes
+    sumo-eval scenarios/town05_long.sumocfg --agent my_agent.py:MyAgent --route-ids 16,18-20
+    sumo-eval scenarios/town05_long.sumocfg --check              # plan and describe, do not drive
+    sumo-eval scenarios/town05_long.sumocfg --out reports/run1 --resume
+
+Bad input is reported as one line on stderr with exit code 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from dataclasses import dataclass
+from datetime import datetime, timezone
+from pathlib import Path
+
+from ctxdrive_sumo.errors import UserError
+
+DEFAULT_REPORTS = Path("reports")
+
+
+@dataclass(frozen=True)
+class EvalOptions:
+    """The parsed command line."""
+
+    scenario: Path
+    routes: Path | None
+    route_ids: tuple[str, ...] | None
+    repetitions: int
+    seed: int | None
+    out: Path | None
+    agent: str
+    agent_config: str | None
+    protocol: str
+    resume: bool
+    gui: bool
+    check: bool
+    video: bool
+    quiet: bool
+
+    def __post_init__(self):
+        if self.repetitions < 1:
+            raise UserError("--repetitions must be at least 1")
+        if self.resume and self.out is None:
+            raise UserError("--resume needs --out DIR: the folder of the run to continue")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="sumo-eval", description=__doc__.split("\n\n")[0],
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("scenario", type=Path, help="a .sumocfg; its ego routes are <stem>.routes.xml beside it")
+    p.add_argument("--routes", type=Path, help="ego route file instead of the sidecar (Leaderboard XML)")
+    p.add_argument("--route-ids", help="comma list and ranges of route ids, e.g. 16,18-20 (default: all)")
+    p.add_argument("--repetitions", type=int, default=1, help="runs per route; repetition r uses seed S + r")
+    p.add_argument("--seed", type=int, help="SUMO seed S (default: the sumocfg's <seed>, else 0)")
+    p.add_argument("--out", type=Path, help="run folder (default: reports/<scenario>_<UTC timestamp>/)")
+    p.add_argument("--agent", default="expert",
+                   help="expert | policy | path/to/file.py:ClassName | package.module:ClassName")
+    p.add_argument("--agent-config", help="path handed to the agent's setup()")
+    p.add_argument("--protocol", default="leaderboard-1.0", choices=("leaderboard-1.0", "longest6"),
+                   help="scoring protocol (longest6: stop-sign penalty 1.0)")
+    p.add_argument("--resume", action="store_true", help="continue the run in --out; finished routes are kept")
+    p.add_argument("--gui", action="store_true", help="watch the run in sumo-gui (needs the gui extra)")
+    p.add_argument("--check", action="store_true", help="plan and describe the routes without driving them")
+    p.add_argument("--video", action="store_true", help="write an MP4 per route (BEV + cameras) into the run folder")
+    p.add_argument("-q", "--quiet", action="store_true", help="no progress bars, no table")
+    return p
+
+
+def parse_options(argv: list[str] | None) -> EvalOptions:
+    from ctxdrive_sumo.scenario import parse_route_ids
+    a = build_parser().parse_args(argv)
+    try:
+        ids = tuple(parse_route_ids(a.route_ids)) if a.route_ids else None
+    except ValueError as exc:
+        raise UserError(f"--route-ids: {exc}") from None
+    return EvalOptions(scenario=a.scenario, routes=a.routes, route_ids=ids, repetitions=a.repetitions, seed=a.seed,
+                       out=a.out, agent=a.agent, agent_config=a.agent_config, protocol=a.protocol, resume=a.resume,
+                       gui=a.gui, check=a.check, video=a.video, quiet=a.quiet)
+
+
+def select_routes(specs, route_ids, source: Path):
+    if route_ids is None:
+        return list(specs)
+    by_id = {s.route_id: s for s in specs}
+    unknown = [r for r in route_ids if r not in by_id]
+    if unknown:
+        raise UserError(f"{source}: unknown route id(s) {', '.join(unknown)}; the file has "
+                        f"{', '.join(by_id) if len(by_id) <= 12 else f'{len(by_id)} routes'}")
+    return [by_id[r] for r in route_ids]
+
+
+def check_routes(scenario, world, specs, out=sys.stdout) -> int:
+    """Plan every route and print its summary; returns 0, or 2 when any route has a problem."""
+    from ctxdrive_sumo.errors import RouteError
+    from ctxdrive_sumo.routes import plan_route
+    from ctxdrive_sumo.routes.summary import summarize
+    out.write(f"{scenario.cfg_path.name}: {len(specs)} route(s) in {scenario.routes_path.name}\n")
+    out.write(f"{'route':>8} {'length_m':>9} {'keypts':>6} {'junct':>5} {'lights':>6} {'stops':>5} "
+              f"{'left':>4} {'right':>5} {'lanechg':>7}  problem\n")
+    problems = 0
+    for spec in specs:
+        try:
+            s = summarize(plan_route(world, spec), world)
+        except RouteError as exc:
+            problems += 1
+            out.write(f"{spec.route_id:>8} {'-':>9} {len(spec.keypoints):>6} {'':>5} {'':>6} {'':>5} {'':>4} "
+                      f"{'':>5} {'':>7}  {exc.problem}\n")
+            continue
+        out.write(f"{s.route_id:>8} {s.length_m:9.1f} {s.keypoints:>6} {s.junctions:>5} {s.signalized:>6} "
+                  f"{s.stop_controlled:>5} {s.left_turns:>4} {s.right_turns:>5} {s.lane_changes:>7}  -\n")
+    return 2 if problems else 0
+
+
+def default_out_dir(scenario_name: str) -> Path:
+    stamp = datetime.now(timezone.utc).strftime("%Y%m%d-%H%M%S")
+    return DEFAULT_REPORTS / f"{scenario_name}_{stamp}"
+
+
+def run(opts: EvalOptions) -> int:
+    from ctxdrive_sumo.agents.loader import create_agent
+    from ctxdrive_sumo.evaluation import evaluate
+    from ctxdrive_sumo.scenario import load_scenario
+    from ctxdrive_sumo.world.map import load_world
+
+    scenario = load_scenario(opts.scenario, opts.routes)
+    specs = select_routes(scenario.read_routes(), opts.route_ids, scenario.routes_path)
+    world = load_world(scenario.net_path, scenario.additional_files)
+    if opts.check:
+        return check_routes(scenario, world, specs)
+    agent = create_agent(opts.agent, opts.agent_config)
+    try:
+        records = evaluate(opts, scenario, world, specs, agent,
+                           out_dir=opts.out or default_out_dir(scenario.name))
+    finally:
+        destroy = getattr(agent, "destroy", None)
+        if destroy is not None:
+            destroy()
+    return 0 if records is not None else 1
+
+
+def main(argv: list[str] | None = None) -> int:
+    try:
+        return run(parse_options(argv))
+    except UserError as exc:
+        print(f"sumo-eval: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("sumo-eval: interrupted; finished routes are saved (continue with --resume)", file=sys.stderr)
+        return 130

@@ -1,0 +1,83 @@
+"""Progress on stderr (one bar per route, only on a terminal) and the final results table."""
+
+from __future__ import annotations
+
+import sys
+import time
+from typing import Sequence, TextIO
+
+from ctxdrive_sumo.hooks import Callback, RouteStart, StepInfo
+
+BAR_WIDTH = 24
+
+
+class ProgressCallback(Callback):
+    """One progress line per route: id, completion so far, sim-time / wall-time factor.
+
+    Redrawn in place (carriage return) at most every ``every_s`` of wall time, and only
+    when ``stream`` is a terminal unless ``force`` is set.
+    """
+
+    def __init__(self, stream: TextIO = sys.stderr, every_s: float = 0.2, force: bool = False):
+        self.stream = stream
+        self.every_s = every_s
+        self.enabled = force or (hasattr(stream, "isatty") and stream.isatty())
+        self._last = 0.0
+        self._total = 0
+
+    def on_run_start(self, run) -> None:
+        self._total = len(run.route_ids) * run.repetitions
+
+    def on_route_start(self, route: RouteStart) -> None:
+        self._last = 0.0
+        self._route = route
+
+    def on_step(self, step: StepInfo) -> None:
+        if not self.enabled:
+            return
+        now = time.perf_counter()
+        if now - self._last < self.every_s:
+            return
+        self._last = now
+        self._draw(step.route, step.route_completion_pct, step.snapshot.time_s, step.wall_time_s, end="")
+
+    def on_route_end(self, route: RouteStart, record) -> None:
+        if self.enabled:
+            rc = float(getattr(record, "route_completion", 0.0))
+            self._draw(route, rc, float(getattr(record, "sim_time_s", 0.0)),
+                       float(getattr(record, "wall_time_s", 0.0)), end=f"  {getattr(record, 'status', '')}\n")
+
+    def _draw(self, route: RouteStart, pct: float, sim_s: float, wall_s: float, end: str) -> None:
+        filled = int(round(BAR_WIDTH * max(0.0, min(100.0, pct)) / 100.0))
+        bar = "#" * filled + "-" * (BAR_WIDTH - filled)
+        factor = sim_s / wall_s if wall_s > 0 else 0.0
+        rep = f" rep {route.repetition}" if route.run.repetitions > 1 else ""
+        self.stream.write(f"\r[{route.index + 1}/{self._total}] route {route.route_id}{rep} |{bar}| "
+                          f"{pct:5.1f}%  {sim_s:6.0f} s sim  x{factor:5.1f} real time{end}")
+        self.stream.flush()
+
+
+def results_table(records: Sequence) -> str:
+    """A plain-text table of per-route results (what sumo-eval prints at the end)."""
+    header = f"{'route':>8} {'rep':>3}  {'status':<40} {'DS':>6} {'RC':>6} {'IP':>5}  infractions"
+    lines = [header, "-" * len(header)]
+    for r in records:
+        counts = []
+        for key, label in (("collisions_pedestrian", "ped"), ("collisions_vehicle", "veh"),
+                           ("collisions_layout", "layout"), ("red_light", "red"), ("stop_sign", "stop")):
+            n = int(getattr(r, key, 0) or 0)
+            if n:
+                counts.append(f"{label} {n}")
+        off = float(getattr(r, "outside_route_lanes_pct", 0.0) or 0.0)
+        if off > 0:
+            counts.append(f"off-lane {off:.1f}%")
+        lines.append(f"{r.route_id:>8} {r.repetition:>3}  {r.status:<40} {r.driving_score:6.2f} "
+                     f"{r.route_completion:6.2f} {r.infraction_penalty:5.3f}  {', '.join(counts) or '-'}")
+    if records:
+        n = len(records)
+        ds = sum(r.driving_score for r in records) / n
+        rc = sum(r.route_completion for r in records) / n
+        ip = sum(r.infraction_penalty for r in records) / n
+        lines.append("-" * len(header))
+        lines.append(f"{'mean':>8} {'':>3}  {f'{n} route(s)':<40} {ds:6.2f} {rc:6.2f} {ip:5.3f}")
+    return "\n".join(lines)
