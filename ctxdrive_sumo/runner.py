@@ -36,11 +36,6 @@ STATUS_AGENT_CRASHED = "Failed - Agent crashed"
 STATUS_SIM_CRASHED = "Failed - Simulation crashed"
 
 
-def route_timeout_s(plan: RoutePlan) -> float:
-    """Leaderboard 1.0 route timeout: int(0.8 s/m x dense route length + 5 s)."""
-    return float(int(0.8 * plan.length_m + 5.0))
-
-
 @dataclass(frozen=True)
 class EpisodeConfig:
     """Per-route settings shared by all routes of a run."""
@@ -49,6 +44,7 @@ class EpisodeConfig:
     target_planner: TargetPlannerConfig = field(default_factory=TargetPlannerConfig)
     gui: bool = False
     context_radius_m: float = 80.0
+    max_ticks: int | None = None  # stop a route after this many ticks (benchmarks, smoke runs)
 
 
 @dataclass(frozen=True)
@@ -59,6 +55,7 @@ class RouteOutcome:
     ticks: int
     wall_time_s: float
     agent_time_s: float
+    error: str = ""  # what crashed, for "Failed - Agent crashed" / "Failed - Simulation crashed"
 
 
 def agent_route(plan: RoutePlan, world: WorldMap, privileged: bool) -> AgentRoute:
@@ -93,12 +90,14 @@ def run_episode(scenario: Scenario, world: WorldMap, route: RouteStart, agent, m
     """
     privileged = bool(getattr(agent, "privileged", False))
     dt = scenario.step_length_s
-    session = SumoSession(scenario, SessionConfig(seed=seed, gui=config.gui, junction_foes=privileged,
+    session = SumoSession(scenario, SessionConfig(seed=seed, gui=config.gui,
                                                   context_radius_m=config.context_radius_m), config.ego)
     planner = TargetPointPlanner(route.plan.sparse, config.target_planner)
     wall0 = time.perf_counter()
-    agent_time, tick, status, snap = 0.0, 0, None, None
+    agent_time, tick, status, snap, error = 0.0, 0, None, None, ""
     max_ticks = int(round((route.timeout_s + 60.0) / dt))  # hard stop should a monitor never end it
+    if config.max_ticks is not None:
+        max_ticks = min(max_ticks, config.max_ticks)
     try:
         session.start()
         session.step()  # let SUMO insert the initial background population
@@ -116,8 +115,8 @@ def run_episode(scenario: Scenario, world: WorldMap, route: RouteStart, agent, m
                 control = agent.run_step(obs)
                 if not isinstance(control, Control):
                     raise TypeError(f"run_step returned {type(control).__name__}, not Control")
-            except Exception:  # the agent's fault: the route is scored as reached
-                status = STATUS_AGENT_CRASHED
+            except Exception as exc:  # the agent's fault: the route is scored as reached
+                status, error = STATUS_AGENT_CRASHED, f"{type(exc).__name__}: {exc}"
                 break
             finally:
                 agent_time += time.perf_counter() - t0
@@ -131,23 +130,24 @@ def run_episode(scenario: Scenario, world: WorldMap, route: RouteStart, agent, m
             session.apply_ego(ego)
             session.step()
             tick += 1
-    except SimulationError:
-        status = STATUS_SIM_CRASHED
+    except SimulationError as exc:
+        status, error = STATUS_SIM_CRASHED, str(exc)
     except KeyboardInterrupt:
         raise
     except Exception as exc:  # libsumo raises its own TraCIException types
         if type(exc).__module__.split(".")[0] in ("libsumo", "traci"):
-            status = STATUS_SIM_CRASHED
+            status, error = STATUS_SIM_CRASHED, f"{type(exc).__name__}: {exc}"
         else:
             raise
     finally:
         session.close()
     record = monitor.finish(snap, status_override=status)
-    return RouteOutcome(record=record, ticks=tick, wall_time_s=time.perf_counter() - wall0, agent_time_s=agent_time)
+    return RouteOutcome(record=record, ticks=tick, wall_time_s=time.perf_counter() - wall0,
+                        agent_time_s=agent_time, error=error)
 
 
 def run_routes(run: RunInfo, scenario: Scenario, world: WorldMap, plans: Sequence[RoutePlan], agent,
-               make_monitor: Callable[[WorldMap, RoutePlan], object],
+               make_monitor: Callable[[WorldMap, RoutePlan], object],  # -> a Monitor (has .timeout_s)
                make_sensors: Callable[[WorldMap], object] | None, callbacks: Sequence[Callback],
                config: EpisodeConfig, done: set[tuple[str, int]] = frozenset(),
                finalize: Callable[[RouteStart, RouteOutcome], object] = lambda r, o: o.record) -> list:
@@ -162,13 +162,13 @@ def run_routes(run: RunInfo, scenario: Scenario, world: WorldMap, plans: Sequenc
     index = 0
     for rep in range(run.repetitions):
         for plan in plans:
-            route = RouteStart(run=run, route_id=plan.route_id, repetition=rep, index=index, plan=plan,
-                               world=world, timeout_s=route_timeout_s(plan))
             index += 1
             if (plan.route_id, rep) in done:
                 continue
-            _call(callbacks, "on_route_start", route)
             monitor = make_monitor(world, plan)
+            route = RouteStart(run=run, route_id=plan.route_id, repetition=rep, index=index - 1, plan=plan,
+                               world=world, timeout_s=monitor.timeout_s)
+            _call(callbacks, "on_route_start", route)
             outcome = run_episode(scenario, world, route, agent, monitor, sensor_suite, callbacks, config,
                                   seed=run.seed + rep)
             record = finalize(route, outcome)

@@ -10,8 +10,11 @@ careful human:
 * traffic lights: stops at the stop line on red and on yellow (unless it can no longer
   stop comfortably on yellow); never enters a junction on red;
 * stop signs: comes to a full stop (< 0.1 m/s) at the line, then proceeds;
-* right of way: yields to vehicles SUMO gives priority over the ego at the next junction
-  (``WorldSnapshot.junction_foes``), and does not enter a junction whose exit is blocked;
+* right of way: at the next junction it waits while a vehicle approaches (or is on) a
+  conflicting link that has priority over the ego's link by the net's right-of-way logic
+  (SUMO's junction <request> bits; at traffic lights: while the ego's link is a minor
+  green 'g' and the foe's link may go) — privileged knowledge, since SUMO traffic may not
+  see an externally moved ego coming;
 * vehicles and pedestrians: forecasts every nearby actor at constant velocity over
   ``hazard_horizon_s`` and brakes before the point where a forecast box would enter the
   ego's swept corridor along the route; follows a leader with a kinematic gap law.
@@ -51,9 +54,10 @@ class ExpertConfig:
     hazard_horizon_s: float = 3.0
     hazard_step_s: float = 0.5
     lateral_margin_m: float = 0.4
-    yield_window_s: float = 3.0  # a priority foe arriving within (ego clear time + this) is waited for
+    yield_window_s: float = 1.5  # a priority foe arriving within (ego clear time + this) is waited for
     deadlock_after_s: float = 20.0  # stop yielding to SUMO foes after waiting this long
     stop_sign_wait_s: float = 1.0  # standstill at a stop sign before proceeding
+    preview_s: float = 0.5  # speed limits are met where the ego will be this much later
     spec: EgoVehicleSpec = field(default_factory=EgoVehicleSpec)
 
     def __post_init__(self):
@@ -84,6 +88,7 @@ class ExpertAgent(Agent):
     def __init__(self, config: ExpertConfig | None = None):
         self.config = config or ExpertConfig()
         self._route: AgentRoute | None = None
+        self._v_now = 0.0
 
     # -- route set-up ---------------------------------------------------------------------
     def set_route(self, route: AgentRoute) -> None:
@@ -103,7 +108,10 @@ class ExpertAgent(Agent):
         self._entries = [(float(plan.s_m[i]), link) for i, link in zip(plan.link_start_index, plan.links)]
         self._exits = [float(plan.s_m[min(len(plan.s_m) - 1, i + self._link_len(plan, k))])
                        for k, i in enumerate(plan.link_start_index)]
+        self._foes = [self._foe_links(world, link) for link in plan.links]
         self._stopped_at: set[int] = set()  # entries whose stop sign was honoured
+        self._no_yield: set[int] = set()  # entries where waiting for foes deadlocked
+        self._next_entry: int | None = None
         self._stop_timer = 0.0
         self._wait_time = 0.0
 
@@ -134,6 +142,7 @@ class ExpertAgent(Agent):
         ego = snap.ego
         s_ego = self._locate(ego.xy)
         v = max(0.0, ego.speed_mps)
+        self._v_now = v
         s_front = s_ego + 0.5 * ego.length
         limits = [self._profile_speed(s_ego, v)]
         limits.append(self._light_and_stop_speed(snap, s_front, v))
@@ -141,8 +150,10 @@ class ExpertAgent(Agent):
         limits.append(hazard_v)
         yield_v = self._yield_speed(snap, s_front, v)
         self._wait_time = self._wait_time + snap.step_length_s if (v < 0.1 and yield_v < 0.1) else 0.0
-        if self._wait_time < cfg.deadlock_after_s:
-            limits.append(yield_v)
+        if self._wait_time >= cfg.deadlock_after_s:  # give up waiting here; the hazard check still guards
+            self._no_yield.add(self._next_entry)
+            self._wait_time = 0.0
+        limits.append(yield_v)
         target = max(0.0, min(limits))
         steer = self._steer(ego, s_ego, v)
         return self._longitudinal(target, v, steer)
@@ -178,12 +189,16 @@ class ExpertAgent(Agent):
         i0 = self._index
         i1 = int(np.searchsorted(self._s, s_ego + reach))
         ahead = slice(i0, max(i0 + 1, i1))
-        d = np.maximum(self._s[ahead] - s_ego, 0.0)
+        d = np.maximum(self._s[ahead] - s_ego - v * self.config.preview_s, 0.0)
         return float(np.min(np.sqrt(self._v_limit[ahead] ** 2 + 2 * b * d)))
 
     def _stop_speed(self, distance_m: float) -> float:
-        """Speed from which the front stops within ``distance_m`` at comfortable braking."""
-        return math.sqrt(2.0 * self.config.comfort_decel_mps2 * max(0.0, distance_m))
+        """Speed now from which the front stops within ``distance_m`` at comfortable braking,
+        measured from where the ego will be after ``preview_s`` (so the speed law leads the car)."""
+        if distance_m < 1.0:
+            return 0.0  # hold: no creeping up to the line
+        d = distance_m - self._v_now * self.config.preview_s
+        return math.sqrt(2.0 * self.config.comfort_decel_mps2 * max(0.0, d))
 
     def _light_and_stop_speed(self, snap: WorldSnapshot, s_front: float, v: float) -> float:
         cfg = self.config
@@ -212,26 +227,56 @@ class ExpertAgent(Agent):
             return math.inf  # the next junction is free of lights and signs
         return math.inf
 
+    def _foe_links(self, world, link) -> list:
+        """Links of the same junction that conflict with ``link``, with the static yield bit."""
+        junction = world.junctions.get(link.junction_id)
+        if junction is None or link.junction_index < 0:
+            return []
+        return [(other, junction.must_yield(link.junction_index, other.junction_index))
+                for other in world.links
+                if other.junction_id == link.junction_id and other.from_lane != link.from_lane
+                and junction.conflicts(link.junction_index, other.junction_index)]
+
+    def _ego_yields(self, snap: WorldSnapshot, link, foe, static_yield: bool) -> bool:
+        if not link.tls_id:
+            return static_yield
+        ego_state = snap.tls_states.get(link.tls_id, "G")[link.tls_index:link.tls_index + 1]
+        foe_state = snap.tls_states.get(foe.tls_id, "r")[foe.tls_index:foe.tls_index + 1] if foe.tls_id else "O"
+        if foe_state not in ("G", "g", "y", "Y", "O", "o"):
+            return False  # the foe has red
+        return ego_state not in ("G",) and (static_yield or foe_state == "G")
+
     def _yield_speed(self, snap: WorldSnapshot, s_front: float, v: float) -> float:
-        """Stop before the next junction entry while SUMO says a foe with priority is coming."""
+        """Stop before the next junction while a foe with priority approaches or is inside it."""
         cfg = self.config
-        if not snap.junction_foes:
+        k = next((k for k, (s, _) in enumerate(self._entries) if s >= s_front - 0.5), None)
+        self._next_entry = k
+        if k is None or k in self._no_yield or self._entries[k][0] - s_front > 50.0:
             return math.inf
-        speeds = dict(zip(snap.actors.ids, snap.actors.speed))
-        entry = next(((s, link) for s, link in self._entries if s >= s_front - 0.5), None)
-        if entry is None:
+        s_line, link = self._entries[k]
+        foes = [(f, y) for f, y in self._foes[k] if self._ego_yields(snap, link, f, y)]
+        if not foes:
             return math.inf
-        s_line, link = entry
-        for foe in snap.junction_foes:
-            if not foe.ego_must_yield or foe.ego_lane not in link.via_lanes:
-                continue
-            v_foe = float(speeds.get(foe.foe_id, 0.0))
-            if v_foe < 0.5 and foe.foe_dist_m > 3.0:
-                continue  # it is waiting (for its light, or for us)
-            t_foe = foe.foe_dist_m / max(v_foe, 0.5)
-            t_ego_clear = foe.ego_exit_dist_m / max(v, 3.0)
-            if t_foe < t_ego_clear + cfg.yield_window_s and foe.foe_exit_dist_m > 0:
-                return self._stop_speed(s_line - cfg.stop_margin_m - s_front)
+        actors = snap.actors
+        lanes = {}
+        for i, lane in enumerate(actors.lane_ids):
+            lanes.setdefault(lane, []).append(i)
+        dist = self._exits[k] - s_front + snap.ego.length
+        a = cfg.accel_mps2
+        t_clear = (-v + math.sqrt(v * v + 2 * a * dist)) / a  # accelerating through from the current speed
+        world = self._route.world
+        for foe, _ in foes:
+            for i in (i for via in foe.via_lanes for i in lanes.get(via, ())):
+                return self._stop_speed(s_line - cfg.stop_margin_m - s_front)  # a foe is inside
+            length = world.lanes[foe.from_lane].length_m
+            for i in lanes.get(foe.from_lane, ()):
+                if actors.kind[i] == 4:  # a pedestrian on a shared lane is no junction foe
+                    continue
+                dist, speed = length - float(actors.lane_pos[i]), float(actors.speed[i])
+                if speed < 0.5 and dist > 3.0:
+                    continue  # waiting at its line (light, sign, or for us)
+                if dist / max(speed, 0.5) < t_clear + cfg.yield_window_s:
+                    return self._stop_speed(s_line - cfg.stop_margin_m - s_front)
         return math.inf
 
     def _actor_speed(self, snap: WorldSnapshot, s_ego: float, s_front: float, v: float):
@@ -286,7 +331,7 @@ class ExpertAgent(Agent):
         cfg, spec = self.config, self.config.spec
         if target < 0.05 and v < 0.5:
             return Control.clipped(steer=steer, throttle=0.0, brake=1.0)
-        accel = float(np.clip(1.2 * (target - v), -spec.max_brake_mps2, cfg.accel_mps2))
+        accel = float(np.clip((target - v) / cfg.preview_s, -spec.max_brake_mps2, cfg.accel_mps2))
         resist = spec.rolling_mps2 + spec.drag_per_m * v * v if v > 0 else 0.0
         if accel >= -resist:
             return Control.clipped(steer=steer, throttle=(accel + resist) / spec.max_accel_mps2, brake=0.0)

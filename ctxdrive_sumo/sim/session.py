@@ -25,7 +25,7 @@ from ctxdrive_sumo.frames import centre_to_front, front_to_centre, sumo_angle_to
 from ctxdrive_sumo.routes.plan import RoutePlan
 from ctxdrive_sumo.scenario import Scenario
 from ctxdrive_sumo.sim.dynamics import EgoDynamicsState, EgoVehicleSpec
-from ctxdrive_sumo.sim.snapshot import Actors, ActorKind, EgoState, JunctionFoe, WorldSnapshot
+from ctxdrive_sumo.sim.snapshot import Actors, ActorKind, EgoState, WorldSnapshot
 
 EGO_ID = "ego"
 EGO_TYPE = "ctxdrive_ego"
@@ -46,20 +46,16 @@ class SessionConfig:
         seed: SUMO's random seed (overrides the sumocfg's).
         gui: run sumo-gui through traci instead of libsumo, camera following the ego.
         context_radius_m: actors within this distance of the ego are in the snapshot.
-        junction_foes: include SUMO's junction-conflict list for the ego (privileged agents).
-        junction_lookahead_m: how far ahead along its route the ego's conflicts are looked up.
         clear_start_m: background vehicles closer than this to the ego's start are removed.
     """
 
     seed: int = 0
     gui: bool = False
     context_radius_m: float = 80.0
-    junction_foes: bool = False
-    junction_lookahead_m: float = 60.0
     clear_start_m: float = 6.0
 
     def __post_init__(self):
-        if self.context_radius_m <= 0 or self.junction_lookahead_m <= 0:
+        if self.context_radius_m <= 0 or self.clear_start_m < 0:
             raise ValueError("SessionConfig radii must be positive")
 
 
@@ -68,7 +64,7 @@ def _api(gui: bool):
         try:
             import traci  # noqa: PLC0415 - optional, only for --gui
         except ImportError:
-            raise SimulationError("--gui needs traci: pip install 'ctxdrive-sumo[gui]'") from None
+            raise SimulationError("--gui needs the traci package (pip install traci)") from None
         return traci
     import libsumo  # noqa: PLC0415 - imported on first use so importing sim/ stays cheap
     return libsumo
@@ -121,6 +117,11 @@ class SumoSession:
                 api.close()
             except Exception:  # already closed or crashed: nothing left to release
                 pass
+
+    def run_bare(self, steps: int) -> None:
+        """Step the scenario ``steps`` times with no ego and no subscriptions (the benchmark baseline)."""
+        for _ in range(steps):
+            self._api.simulationStep()
 
     # -- the ego ------------------------------------------------------------------------
     def spawn_ego(self, plan: RoutePlan) -> EgoDynamicsState:
@@ -192,9 +193,8 @@ class SumoSession:
             steer_rad=ego.steer_rad, length=spec.length_m, width=spec.width_m, height=spec.height_m,
             lane_id=sub[C.VAR_LANE_ID], lane_pos=float(sub[C.VAR_LANEPOSITION]), control=control)
         tls = {tid: res[C.TL_RED_YELLOW_GREEN_STATE] for tid, res in api.trafficlight.getAllSubscriptionResults().items()}
-        foes = self._junction_foes() if self.config.junction_foes else ()
         return WorldSnapshot(tick=tick, step_length_s=self.scenario.step_length_s, ego=ego_state,
-                             actors=self._actors(), tls_states=tls, junction_foes=foes)
+                             actors=self._actors(), tls_states=tls)
 
     def _type(self, type_id: str) -> tuple[float, float, float, int]:
         info = self._type_cache.get(type_id)
@@ -233,8 +233,3 @@ class SumoSession:
         centre = np.where(vehicle[:, None], front_to_centre(front, yaw, length), front)
         rows = [(r[0], r[1], r[2], centre[i, 0], centre[i, 1], r[5], yaw[i], *r[7:]) for i, r in enumerate(rows)]
         return Actors.from_rows(rows)
-
-    def _junction_foes(self) -> tuple[JunctionFoe, ...]:
-        foes = self._api.vehicle.getJunctionFoes(EGO_ID, self.config.junction_lookahead_m)
-        return tuple(JunctionFoe(f.foeId, f.egoDist, f.foeDist, f.egoExitDist, f.foeExitDist, f.egoLane,
-                                 f.foeLane, bool(f.egoResponse), bool(f.foeResponse)) for f in foes)

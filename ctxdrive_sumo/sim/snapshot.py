@@ -142,26 +142,6 @@ class EgoState:
     control: Control = field(default_factory=Control)
 
 
-@dataclass(frozen=True)
-class JunctionFoe:
-    """A vehicle that SUMO says conflicts with the ego at an upcoming junction.
-
-    From ``vehicle.getJunctionFoes``: distances are along each one's route to the
-    conflict point; ``ego_must_yield`` is SUMO's right-of-way verdict for the
-    ego's link (the foe has priority), ``foe_must_yield`` the reverse.
-    """
-
-    foe_id: str
-    ego_dist_m: float
-    foe_dist_m: float
-    ego_exit_dist_m: float
-    foe_exit_dist_m: float
-    ego_lane: str
-    foe_lane: str
-    ego_must_yield: bool
-    foe_must_yield: bool
-
-
 @dataclass(frozen=True, eq=False)
 class WorldSnapshot:
     """The world at integer tick ``tick`` (time = tick * step_length_s).
@@ -173,7 +153,6 @@ class WorldSnapshot:
         actors: vehicles, bicycles and persons near the ego (within the context radius).
         tls_states: traffic-light id -> SUMO link-state string (one char per link index:
             'r' red, 'y' yellow, 'G'/'g' green, 's' stop sign, 'o'/'O' off, 'u' red-yellow).
-        junction_foes: conflicts at the ego's next junctions, as SUMO sees them.
     """
 
     tick: int
@@ -181,7 +160,6 @@ class WorldSnapshot:
     ego: EgoState
     actors: Actors
     tls_states: Mapping[str, str]
-    junction_foes: tuple[JunctionFoe, ...] = ()
 
     @property
     def time_s(self) -> float:

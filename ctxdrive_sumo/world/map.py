@@ -71,6 +71,7 @@ class Link:
         state: the static link state from the net ('M' major, 'm' minor, '=' equal,
             's' stop, 'w' allway stop, 'O' uncontrolled, 'o' off, ...).
         junction_id: the junction crossed.
+        junction_index: the link's index in the junction's right-of-way logic (-1 if none).
     """
 
     from_lane: str
@@ -81,6 +82,7 @@ class Link:
     tls_index: int
     state: str
     junction_id: str
+    junction_index: int = -1
 
     @property
     def is_stop(self) -> bool:
@@ -90,12 +92,25 @@ class Link:
 
 @dataclass(frozen=True, eq=False)
 class Junction:
-    """A SUMO junction: id, type (e.g. 'traffic_light', 'priority', 'allway_stop'), outline (N, 2), z."""
+    """A SUMO junction: id, type (e.g. 'traffic_light', 'priority', 'allway_stop'), outline (N, 2), z.
+
+    ``foes[i][j] == '1'``: links i and j (junction indices) conflict; ``response[i][j] == '1'``:
+    link i must yield to link j (SUMO's <request> logic, strings re-ordered so that
+    character j is link j).
+    """
 
     id: str
     type: str
     shape: np.ndarray
     z: float
+    foes: tuple[str, ...] = ()
+    response: tuple[str, ...] = ()
+
+    def conflicts(self, i: int, j: int) -> bool:
+        return 0 <= i < len(self.foes) and 0 <= j < len(self.foes[i]) and self.foes[i][j] == "1"
+
+    def must_yield(self, i: int, j: int) -> bool:
+        return 0 <= i < len(self.response) and 0 <= j < len(self.response[i]) and self.response[i][j] == "1"
 
 
 @dataclass(frozen=True, eq=False)
@@ -317,13 +332,17 @@ def load_world(net_path: str | Path, additional_paths: tuple[Path, ...] = ()) ->
                     from_lane=from_lane.getID(), to_lane=to_lane.getID(),
                     via_lanes=_via_chain(net, c.getViaLaneID()), direction=c.getDirection(),
                     tls_id=c.getTLSID() or "", tls_index=int(c.getTLLinkIndex()), state=c.getState(),
-                    junction_id=edge.getToNode().getID(),
+                    junction_id=edge.getToNode().getID(), junction_index=int(c.getJunctionIndex()),
                 ))
 
     junctions = {}
     for node in net.getNodes():
         shape = np.array(node.getShape(), dtype=np.float64).reshape(-1, 2)
-        junctions[node.getID()] = Junction(node.getID(), node.getType(), shape, float(node.getCoord3D()[2]))
+        n = max(node._foes) + 1 if node._foes else 0  # sumolib keeps <request> bits here, bit j last-first
+        foes = tuple(node._foes.get(i, "")[::-1] for i in range(n))
+        response = tuple(node._prohibits.get(i, "")[::-1] for i in range(n))
+        junctions[node.getID()] = Junction(node.getID(), node.getType(), shape, float(node.getCoord3D()[2]),
+                                           foes, response)
 
     obstacles: list[Obstacle] = []
     for add in additional_paths:

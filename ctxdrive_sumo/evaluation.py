@@ -1,0 +1,74 @@
+"""One evaluation run: plan the routes, build the monitor per route, wire the callbacks.
+
+This is the glue between the CLI (which parses) and the runner (which drives):
+it turns an :class:`~ctxdrive_sumo.cli.evaluate.EvalOptions` into a run folder
+with reports, and handles ``--resume``.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+from typing import Sequence
+
+from ctxdrive_sumo.hooks import Callback, RouteStart, RunInfo
+from ctxdrive_sumo.monitor import Monitor, protocol_config
+from ctxdrive_sumo.routes import plan_route
+from ctxdrive_sumo.runner import EpisodeConfig, RouteOutcome, run_routes
+from ctxdrive_sumo.scenario import Scenario
+from ctxdrive_sumo.world.map import WorldMap
+
+
+def _agent_label(spec: str) -> str:
+    return spec if ":" not in spec else spec.rsplit(":", 1)[1] + " (" + Path(spec.rsplit(":", 1)[0]).name + ")"
+
+
+def evaluate(opts, scenario: Scenario, world: WorldMap, specs, agent, out_dir: Path,
+             extra_callbacks: Sequence[Callback] = ()) -> list:
+    """Run ``agent`` on ``specs`` and write the reports into ``out_dir``; returns all records.
+
+    Routes are planned before anything runs, so a bad route fails the run at once.
+    With ``opts.resume`` the records already in ``out_dir`` are kept and their routes skipped.
+    """
+    from ctxdrive_sumo.cli.progress import ProgressCallback, results_table
+    from ctxdrive_sumo.report import ReportWriter, load_completed
+
+    protocol = protocol_config(opts.protocol)
+    plans = [plan_route(world, spec) for spec in specs]
+    seed = opts.seed if opts.seed is not None else scenario.seed
+    run = RunInfo(scenario=scenario.name, scenario_path=scenario.cfg_path, out_dir=Path(out_dir),
+                  agent=_agent_label(opts.agent), seed=seed, protocol=protocol.name,
+                  route_ids=tuple(p.route_id for p in plans), repetitions=opts.repetitions)
+    planned = [(p.route_id, rep) for rep in range(opts.repetitions) for p in plans]
+    previous = load_completed(run.out_dir, planned) if opts.resume else []
+    writer = ReportWriter(run.out_dir, previous=previous, resume=opts.resume)
+    callbacks: list[Callback] = [writer]
+    if not opts.quiet:
+        callbacks.append(ProgressCallback())
+    if opts.video:
+        from ctxdrive_sumo.sensors.debug import VideoWriterCallback
+        callbacks.append(VideoWriterCallback(run.out_dir / "videos"))
+    callbacks.extend(extra_callbacks)
+
+    sensor_names = list(getattr(agent, "sensors", lambda: [])())
+    make_sensors = None
+    if sensor_names:
+        from ctxdrive_sumo.sensors.suite import SensorSuite
+        make_sensors = lambda w: SensorSuite(w, sensor_names)  # noqa: E731
+
+    def finalize(route: RouteStart, outcome: RouteOutcome):
+        extra = {"agent_time_s": outcome.agent_time_s}
+        if outcome.error:
+            extra["error"] = outcome.error
+        return outcome.record.with_run_info(route, wall_time_s=outcome.wall_time_s, **extra)
+
+    done = {rec.key for rec in previous}
+    new = run_routes(run, scenario, world, plans, agent,
+                     make_monitor=lambda w, plan: Monitor(w, plan, protocol, scenario.step_length_s),
+                     make_sensors=make_sensors, callbacks=callbacks,
+                     config=EpisodeConfig(gui=opts.gui), done=done, finalize=finalize)
+    records = sorted([*previous, *new], key=lambda r: r.index)
+    if not opts.quiet:
+        print(results_table(records))
+        print(f"reports: {run.out_dir}", file=sys.stderr)
+    return records
