@@ -23,7 +23,7 @@ from ctxdrive_sumo.control import Control
 from ctxdrive_sumo.errors import SimulationError
 from ctxdrive_sumo.frames import world_to_ego
 from ctxdrive_sumo.hooks import Callback, RouteStart, RunInfo, StepInfo
-from ctxdrive_sumo.routes.gps import world_to_gps
+from ctxdrive_sumo.routes.gps import world_point_to_gps
 from ctxdrive_sumo.routes.plan import RoutePlan
 from ctxdrive_sumo.routes.target import TargetPlannerConfig, TargetPointPlanner
 from ctxdrive_sumo.scenario import Scenario
@@ -70,7 +70,8 @@ def build_observation(snap: WorldSnapshot, planner: TargetPointPlanner, world: W
     target, command = planner.update(ego.xy)
     return Observation(
         tick=snap.tick, time_s=snap.time_s, speed_mps=ego.speed_mps,
-        gps=world_to_gps(world, [[ego.xy[0], ego.xy[1], ego.z]])[0], compass_rad=yaw_to_compass(ego.yaw),
+        gps=np.array(world_point_to_gps(world, float(ego.xy[0]), float(ego.xy[1]), ego.z)),
+        compass_rad=yaw_to_compass(ego.yaw),
         target_point=world_to_ego(target[:2], ego.xy, ego.yaw), target_point_world=np.asarray(target),
         command=command, sensors=sensors, privileged=snap if privileged else None)
 

@@ -101,3 +101,9 @@ def test_no_path_between_keypoints(cross):
     # eastbound into the dead end E (no turnarounds) cannot come back westbound
     with pytest.raises(RouteError, match="no drivable path from key point 0 to key point 1"):
         plan_route(cross, route((-120, -4.8, 0), (-100, 4.8, 0)))
+
+
+def test_scalar_gps_matches_vectorised(grid):
+    from ctxdrive_sumo.routes.gps import world_point_to_gps
+    for p in ([0.0, 0.0, 0.0], [123.4, -56.7, 8.0]):
+        assert np.allclose(world_point_to_gps(grid, *p), world_to_gps(grid, [p])[0], rtol=0, atol=1e-12)

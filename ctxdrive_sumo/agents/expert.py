@@ -58,6 +58,7 @@ class ExpertConfig:
     deadlock_after_s: float = 20.0  # stop yielding to SUMO foes after waiting this long
     stop_sign_wait_s: float = 1.0  # standstill at a stop sign before proceeding
     preview_s: float = 0.5  # speed limits are met where the ego will be this much later
+    hazard_period_ticks: int = 2  # forecast actors every this many ticks (10 Hz), reuse in between
     spec: EgoVehicleSpec = field(default_factory=EgoVehicleSpec)
 
     def __post_init__(self):
@@ -89,6 +90,7 @@ class ExpertAgent(Agent):
         self.config = config or ExpertConfig()
         self._route: AgentRoute | None = None
         self._v_now = 0.0
+        self._hazard_v: float | None = None
 
     # -- route set-up ---------------------------------------------------------------------
     def set_route(self, route: AgentRoute) -> None:
@@ -111,6 +113,8 @@ class ExpertAgent(Agent):
         self._foes = [self._foe_links(world, link) for link in plan.links]
         self._stopped_at: set[int] = set()  # entries whose stop sign was honoured
         self._no_yield: set[int] = set()  # entries where waiting for foes deadlocked
+        self._yaw_unwrapped = np.unwrap(plan.yaw)
+        self._hazard_v: float | None = None
         self._next_entry: int | None = None
         self._stop_timer = 0.0
         self._wait_time = 0.0
@@ -146,8 +150,9 @@ class ExpertAgent(Agent):
         s_front = s_ego + 0.5 * ego.length
         limits = [self._profile_speed(s_ego, v)]
         limits.append(self._light_and_stop_speed(snap, s_front, v))
-        hazard_v, blocking = self._actor_speed(snap, s_ego, s_front, v)
-        limits.append(hazard_v)
+        if snap.tick % cfg.hazard_period_ticks == 0 or self._hazard_v is None:
+            self._hazard_v = self._actor_speed(snap, s_ego, s_front, v)
+        limits.append(self._hazard_v)
         yield_v = self._yield_speed(snap, s_front, v)
         self._wait_time = self._wait_time + snap.step_length_s if (v < 0.1 and yield_v < 0.1) else 0.0
         if self._wait_time >= cfg.deadlock_after_s:  # give up waiting here; the hazard check still guards
@@ -162,11 +167,22 @@ class ExpertAgent(Agent):
         """Arc length of the ego on the plan; the search only moves forward (within a window)."""
         lo = max(0, self._index - 5)
         hi = min(len(self._xy), self._index + 60)
-        seg = self._xy[lo:hi]
-        s, _ = _segment_project(np.asarray(xy, dtype=np.float64)[None], seg, self._s[lo:hi])
-        s = float(s[0])
-        self._index = int(np.searchsorted(self._s, s, side="right") - 1)
-        return s
+        d2 = np.sum((self._xy[lo:hi] - xy) ** 2, axis=1)
+        j = lo + int(np.argmin(d2))
+        best = float(self._s[j])
+        best_d = math.inf
+        for a in (j - 1, j):  # project onto the two segments around the closest point
+            if a < 0 or a + 1 >= len(self._xy):
+                continue
+            p, q = self._xy[a], self._xy[a + 1]
+            dx, dy = q[0] - p[0], q[1] - p[1]
+            seg2 = dx * dx + dy * dy
+            t = 0.0 if seg2 <= 0 else min(1.0, max(0.0, ((xy[0] - p[0]) * dx + (xy[1] - p[1]) * dy) / seg2))
+            ex, ey = p[0] + t * dx - xy[0], p[1] + t * dy - xy[1]
+            if ex * ex + ey * ey < best_d:
+                best_d, best = ex * ex + ey * ey, float(self._s[a] + t * (self._s[a + 1] - self._s[a]))
+        self._index = int(np.searchsorted(self._s, best, side="right") - 1)
+        return best
 
     def _steer(self, ego, s_ego: float, v: float) -> float:
         spec = self.config.spec
@@ -279,27 +295,29 @@ class ExpertAgent(Agent):
                     return self._stop_speed(s_line - cfg.stop_margin_m - s_front)
         return math.inf
 
-    def _actor_speed(self, snap: WorldSnapshot, s_ego: float, s_front: float, v: float):
-        """Speed limit from forecast actors; also whether something blocks the corridor now."""
+    def _actor_speed(self, snap: WorldSnapshot, s_ego: float, s_front: float, v: float) -> float:
+        """Speed limit from actors forecast into the ego's corridor along the route."""
         cfg, actors, ego = self.config, snap.actors, snap.ego
         if len(actors) == 0:
-            return math.inf, False
+            return math.inf
         reach = max(25.0, v * cfg.hazard_horizon_s + v * v / (2 * cfg.comfort_decel_mps2) + 10.0)
         i0 = max(0, self._index)
         i1 = min(len(self._s), int(np.searchsorted(self._s, s_ego + reach)) + 1)
         if i1 - i0 < 2:
-            return math.inf, False
-        poly, poly_s = self._xy[i0:i1], self._s[i0:i1]
-        near = np.hypot(*(actors.xy - ego.xy).T) < reach + 10.0
+            return math.inf
+        step = slice(i0, i1, 2) if i1 - i0 > 4 else slice(i0, i1)  # ~2 m spacing is plenty
+        poly, poly_s = self._xy[step], self._s[step]
+        lo, hi = poly.min(axis=0) - 12.0, poly.max(axis=0) + 12.0  # coarse box around the corridor
+        near = np.all((actors.xy > lo) & (actors.xy < hi), axis=1)
         if not near.any():
-            return math.inf, False
+            return math.inf
         idx = np.flatnonzero(near)
         times = np.arange(0.0, cfg.hazard_horizon_s + 1e-9, cfg.hazard_step_s)
         heading = np.stack([np.cos(actors.yaw[idx]), np.sin(actors.yaw[idx])], axis=-1)
         pts = actors.xy[idx][:, None, :] + actors.speed[idx][:, None, None] * times[None, :, None] * heading[:, None]
         s, dist = _segment_project(pts.reshape(-1, 2), poly, poly_s)
         s, dist = s.reshape(len(idx), len(times)), dist.reshape(len(idx), len(times))
-        path_yaw = np.interp(s, self._s, np.unwrap(self._route.dense.yaw))
+        path_yaw = np.interp(s, self._s, self._yaw_unwrapped)
         rel = actors.yaw[idx][:, None] - path_yaw
         half_len = 0.5 * actors.length[idx][:, None]
         half_wid = 0.5 * actors.width[idx][:, None]
@@ -307,7 +325,7 @@ class ExpertAgent(Agent):
         along_extent = np.abs(np.cos(rel)) * half_len + np.abs(np.sin(rel)) * half_wid
         inside = (dist < 0.5 * ego.width + lateral_extent + cfg.lateral_margin_m) & (s > s_front - 0.5) & \
             (s < poly_s[-1] - 1e-6)
-        limit, blocking = math.inf, False
+        limit = math.inf
         for a, row in enumerate(inside):
             if not row.any():
                 continue
@@ -315,7 +333,6 @@ class ExpertAgent(Agent):
             gap = s[a, k] - along_extent[a, k] - s_front - cfg.gap_m
             v_par = float(actors.speed[idx[a]] * math.cos(rel[a, 0]))
             if k == 0:
-                blocking = True
                 if v_par > 0.5 and abs(math.cos(rel[a, 0])) > 0.7:  # a leader: keep a time gap
                     limit = min(limit, math.sqrt(max(0.0, v_par * v_par + 2 * cfg.comfort_decel_mps2 *
                                                      (gap - cfg.time_headway_s * v))))
@@ -325,7 +342,7 @@ class ExpertAgent(Agent):
             t_arrive = max(0.0, s[a, k] - along_extent[a, k] - s_front) / max(v, 1.0)
             if t_arrive > times[k] - 1.5:
                 limit = min(limit, self._stop_speed(gap))
-        return limit, blocking
+        return limit
 
     def _longitudinal(self, target: float, v: float, steer: float) -> Control:
         cfg, spec = self.config, self.config.spec

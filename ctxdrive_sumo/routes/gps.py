@@ -52,3 +52,14 @@ def gps_to_world(world: WorldMap, gps) -> np.ndarray:
     """GPS (N, 3) -> world (SUMO) points (N, 3); inverse of :func:`world_to_gps`."""
     carla = gps_to_carla(gps, *world.lat_lon_ref)
     return np.concatenate([world.from_carla_xy(carla[:, :2]), carla[:, 2:3]], axis=-1)
+
+
+def world_point_to_gps(world: WorldMap, x: float, y: float, z: float) -> tuple[float, float, float]:
+    """One world point -> (lat, lon, alt): the per-tick GNSS reading, in plain floats (fast path)."""
+    lat_ref, lon_ref = world.lat_lon_ref
+    r = EARTH_RADIUS_EQUA_M
+    scale = math.cos(math.radians(lat_ref))
+    cx, cy = x - world.net_offset[0], -(y - world.net_offset[1])
+    mx = scale * lon_ref * math.pi * r / 180.0 + cx
+    my = scale * r * math.log(math.tan((90.0 + lat_ref) * math.pi / 360.0)) - cy
+    return (360.0 * math.atan(math.exp(my / (r * scale))) / math.pi - 90.0, mx * 180.0 / (math.pi * r * scale), z)

@@ -21,7 +21,7 @@ import sumo
 
 from ctxdrive_sumo.control import Control
 from ctxdrive_sumo.errors import SimulationError
-from ctxdrive_sumo.frames import centre_to_front, front_to_centre, sumo_angle_to_yaw, yaw_to_sumo_angle
+from ctxdrive_sumo.frames import centre_to_front, sumo_angle_to_yaw, yaw_to_sumo_angle
 from ctxdrive_sumo.routes.plan import RoutePlan
 from ctxdrive_sumo.scenario import Scenario
 from ctxdrive_sumo.sim.dynamics import EgoDynamicsState, EgoVehicleSpec
@@ -226,10 +226,19 @@ class SumoSession:
             return Actors.empty()
         rows.sort(key=lambda r: r[0])  # deterministic order
         cols = list(zip(*rows))
-        yaw = sumo_angle_to_yaw(np.array(cols[6]))
-        front = np.stack([cols[3], cols[4]], axis=-1)
-        length = np.array(cols[8])
-        vehicle = np.array(cols[2]) != int(ActorKind.PEDESTRIAN)
-        centre = np.where(vehicle[:, None], front_to_centre(front, yaw, length), front)
-        rows = [(r[0], r[1], r[2], centre[i, 0], centre[i, 1], r[5], yaw[i], *r[7:]) for i, r in enumerate(rows)]
-        return Actors.from_rows(rows)
+        kind = _frozen_array(cols[2], np.int8)
+        yaw = _frozen_array(sumo_angle_to_yaw(np.array(cols[6], dtype=np.float64)), np.float64)
+        length = _frozen_array(cols[8], np.float64)
+        half = np.where(kind != int(ActorKind.PEDESTRIAN), 0.5 * length, 0.0)  # persons: position = centre
+        xy = np.stack([np.array(cols[3]) - np.cos(yaw) * half, np.array(cols[4]) - np.sin(yaw) * half], axis=-1)
+        return Actors(ids=cols[0], type_ids=cols[1], kind=kind, xy=_frozen_array(xy, np.float64),
+                      z=_frozen_array(cols[5], np.float64), yaw=yaw, speed=_frozen_array(cols[7], np.float64),
+                      length=length, width=_frozen_array(cols[9], np.float64),
+                      height=_frozen_array(cols[10], np.float64), lane_ids=cols[11],
+                      lane_pos=_frozen_array(cols[12], np.float64), signals=_frozen_array(cols[13], np.int32))
+
+
+def _frozen_array(values, dtype) -> np.ndarray:
+    arr = np.asarray(values, dtype=dtype)
+    arr.setflags(write=False)
+    return arr
