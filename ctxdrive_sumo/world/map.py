@@ -40,6 +40,7 @@ class Lane:
         drivable: allows the ego's vehicle class.
         pedestrian_only: allows pedestrians and nothing else (a sidewalk), or is a crossing/walking area.
         junction_id: the junction an internal/crossing/walking-area lane belongs to ('' otherwise).
+        allowed: the SUMO vehicle classes allowed on the lane.
     """
 
     id: str
@@ -53,6 +54,7 @@ class Lane:
     drivable: bool
     pedestrian_only: bool
     junction_id: str
+    allowed: frozenset[str] = frozenset()
 
     @property
     def is_internal(self) -> bool:
@@ -266,7 +268,7 @@ def _lane_record(lane, edge) -> Lane:
         width_m=float(lane.getWidth()), length_m=float(lane.getLength()), speed_mps=float(lane.getSpeed()),
         drivable=EGO_VCLASS in perms and function in ("normal", "internal"),
         pedestrian_only=(perms == {"pedestrian"}) or function in ("crossing", "walkingarea"),
-        junction_id=junction,
+        junction_id=junction, allowed=frozenset(perms),
     )
 
 

@@ -1,0 +1,144 @@
+"""The BEV semantic map: an ego-centred, heading-up (H, W) uint8 raster of :class:`BevClass`.
+
+Per frame: one nearest-neighbour ``cv2.warpAffine`` of the cached world-aligned
+static raster into the ego frame, then the dynamic layer: traffic-light stop-line
+strips coloured by link state (see :mod:`ctxdrive_sumo.sensors.signals`), vehicle
+boxes (CAR) and pedestrian boxes (PEDESTRIAN), in that order.
+
+BEV pixel frame: column u grows to the ego's right, row v grows backwards; the ego
+box centre sits at (cfg.ego_u_px, cfg.ego_v_px); integer pixel coordinates are pixel
+centres.  u = ego_u - y_ego / m_per_px, v = ego_v - x_ego / m_per_px.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from ctxdrive_sumo.frames import box_corners
+from ctxdrive_sumo.sensors.classes import BevClass
+from ctxdrive_sumo.sensors.config import BevConfig
+from ctxdrive_sumo.sensors.signals import LightStrips, strip_classes
+from ctxdrive_sumo.sensors.static_raster import StaticRaster
+from ctxdrive_sumo.sim.snapshot import ActorKind, WorldSnapshot
+
+_SHIFT = 4
+_SCALE = float(1 << _SHIFT)
+
+
+# ---------------------------------------------------------------------------------- frames
+def ego_to_bev_px(points_ego, cfg: BevConfig) -> np.ndarray:
+    """Ego-frame points (N, 2) (x forward, y left, m) -> BEV pixel coordinates (N, 2) (u, v)."""
+    p = np.asarray(points_ego, dtype=np.float64)
+    return np.stack([cfg.ego_u_px - p[..., 1] / cfg.m_per_px, cfg.ego_v_px - p[..., 0] / cfg.m_per_px], axis=-1)
+
+
+def bev_px_to_ego(uv, cfg: BevConfig) -> np.ndarray:
+    """BEV pixel coordinates (N, 2) -> ego-frame points (N, 2), m; inverse of :func:`ego_to_bev_px`."""
+    uv = np.asarray(uv, dtype=np.float64)
+    return np.stack([(cfg.ego_v_px - uv[..., 1]) * cfg.m_per_px, (cfg.ego_u_px - uv[..., 0]) * cfg.m_per_px],
+                    axis=-1)
+
+
+def bev_from_world_matrix(ego_xy, ego_yaw_rad: float, cfg: BevConfig) -> np.ndarray:
+    """(3, 3) homogeneous matrix taking world (x, y, 1) to BEV pixel (u, v, 1)."""
+    c, s, m = math.cos(ego_yaw_rad), math.sin(ego_yaw_rad), cfg.m_per_px
+    a = np.array([[s / m, -c / m], [-c / m, -s / m]])
+    b = np.array([cfg.ego_u_px, cfg.ego_v_px]) - a @ np.asarray(ego_xy, dtype=np.float64)
+    out = np.eye(3)
+    out[:2, :2], out[:2, 2] = a, b
+    return out
+
+
+def world_to_bev_px(xy, ego_xy, ego_yaw_rad: float, cfg: BevConfig) -> np.ndarray:
+    """World points (N, 2) -> BEV pixel coordinates (N, 2) for an ego at ``ego_xy``/``ego_yaw_rad``."""
+    m = bev_from_world_matrix(ego_xy, ego_yaw_rad, cfg)
+    return np.asarray(xy, dtype=np.float64) @ m[:2, :2].T + m[:2, 2]
+
+
+def bev_px_to_world(uv, ego_xy, ego_yaw_rad: float, cfg: BevConfig) -> np.ndarray:
+    """BEV pixel coordinates (N, 2) -> world points (N, 2); inverse of :func:`world_to_bev_px`."""
+    m = np.linalg.inv(bev_from_world_matrix(ego_xy, ego_yaw_rad, cfg))
+    return np.asarray(uv, dtype=np.float64) @ m[:2, :2].T + m[:2, 2]
+
+
+# ---------------------------------------------------------------------------------- layers
+@dataclass(frozen=True, eq=False)
+class BevStatic:
+    """Per-network inputs of the BEV: the static raster and the traffic-light strips."""
+
+    raster: StaticRaster
+    strips: LightStrips
+
+
+def warp_static(raster: StaticRaster, ego_xy, ego_yaw_rad: float, cfg: BevConfig) -> np.ndarray:
+    """The static classes seen from the ego: (H, W) uint8, nearest neighbour, 0 outside the map."""
+    bev_from_tex = bev_from_world_matrix(ego_xy, ego_yaw_rad, cfg) @ raster.world_from_px_matrix()
+    tex_from_bev = np.linalg.inv(bev_from_tex)[:2]
+    return cv2.warpAffine(raster.classes, tex_from_bev, (cfg.width_px, cfg.height_px),
+                          flags=cv2.INTER_NEAREST | cv2.WARP_INVERSE_MAP, borderMode=cv2.BORDER_CONSTANT,
+                          borderValue=0)
+
+
+def _fill_polys(image: np.ndarray, polys_px: np.ndarray, values) -> None:
+    """Fill convex polygons (K, M, 2) (BEV px) with per-polygon values (K,), in order.
+
+    OpenCV fills every pixel the outline touches, so callers inset their polygons by
+    half a pixel; a pixel is then drawn about when its centre lies inside.
+    """
+    fixed = np.rint(polys_px * _SCALE).astype(np.int32)
+    for poly, value in zip(fixed, values):
+        cv2.fillConvexPoly(image, poly, int(value), lineType=cv2.LINE_8, shift=_SHIFT)
+
+
+def draw_lights(image: np.ndarray, strips: LightStrips, snapshot: WorldSnapshot, cfg: BevConfig) -> None:
+    """Draw the stop-line strips of lights in ``snapshot.tls_states`` onto ``image`` in place."""
+    if not len(strips) or not snapshot.tls_states:
+        return
+    ego = snapshot.ego
+    near = (np.hypot(*(strips.stop_xy - ego.xy).T) <= cfg.radius_m + cfg.light_strip_m) & \
+           (np.abs(strips.z_m - ego.z) <= cfg.max_dz_m)
+    which = np.flatnonzero(near)
+    if not len(which):
+        return
+    classes = strip_classes(strips, snapshot.tls_states, which)
+    lit = classes > 0
+    polys = strips.polygons(cfg.light_strip_m, inset_m=0.5 * cfg.m_per_px)[which[lit]]
+    m = bev_from_world_matrix(ego.xy, ego.yaw, cfg)
+    _fill_polys(image, polys @ m[:2, :2].T + m[:2, 2], classes[lit])
+
+
+def draw_actors(image: np.ndarray, snapshot: WorldSnapshot, cfg: BevConfig) -> None:
+    """Draw vehicles (CAR) then pedestrians (PEDESTRIAN) as oriented boxes onto ``image`` in place."""
+    actors, ego = snapshot.actors, snapshot.ego
+    xy, yaw, length, width = actors.xy, actors.yaw, actors.length, actors.width
+    kind, z = actors.kind, actors.z
+    if cfg.draw_ego:
+        xy, yaw = np.vstack([xy, ego.xy[None]]), np.append(yaw, ego.yaw)
+        length, width = np.append(length, ego.length), np.append(width, ego.width)
+        kind, z = np.append(kind, np.int8(ActorKind.CAR)), np.append(z, ego.z)
+    if not len(xy):
+        return
+    reach = cfg.radius_m + 0.5 * np.hypot(length, width)
+    keep = (np.hypot(*(xy - ego.xy).T) <= reach) & (np.abs(z - ego.z) <= cfg.max_dz_m)
+    if not keep.any():
+        return
+    peds = kind[keep] == ActorKind.PEDESTRIAN
+    order = np.argsort(peds, kind="stable")  # vehicles first, pedestrians on top
+    inset = cfg.m_per_px  # cv2 fills every pixel an edge touches: shrink by half a pixel per side
+    corners = box_corners(xy[keep], yaw[keep], np.maximum(np.maximum(length[keep], cfg.min_box_m) - inset, 1e-3),
+                          np.maximum(np.maximum(width[keep], cfg.min_box_m) - inset, 1e-3))[order]
+    m = bev_from_world_matrix(ego.xy, ego.yaw, cfg)
+    values = np.where(peds[order], BevClass.PEDESTRIAN, BevClass.CAR)
+    _fill_polys(image, corners @ m[:2, :2].T + m[:2, 2], values)
+
+
+def render_bev(static: BevStatic, snapshot: WorldSnapshot, cfg: BevConfig) -> np.ndarray:
+    """The BEV semantic map (H, W) uint8 of :class:`BevClass` for ``snapshot``; a pure function."""
+    image = warp_static(static.raster, snapshot.ego.xy, snapshot.ego.yaw, cfg)
+    draw_lights(image, static.strips, snapshot, cfg)
+    draw_actors(image, snapshot, cfg)
+    return image

@@ -1,0 +1,309 @@
+"""3-D faces of the camera world: extruded obstacles, traffic-light structures, actor boxes.
+
+A :class:`FaceSet` holds F planar polygons with K vertices each (world frame,
+absolute z, metres; shorter polygons repeat their last vertex), with an outward
+normal, a flat-shaded RGB colour and a :class:`CameraClass` id per face.  Bottoms
+are never built (the camera is above the ground).  Colours are deterministic:
+per-object variation comes from ``zlib.crc32`` of the object's id, never from
+Python's salted ``hash``.
+"""
+
+from __future__ import annotations
+
+import zlib
+from dataclasses import dataclass
+
+import numpy as np
+
+from ctxdrive_sumo.frames import box_corners
+from ctxdrive_sumo.sensors.classes import CameraClass
+from ctxdrive_sumo.sensors.signals import LightStrips
+from ctxdrive_sumo.sim.snapshot import ActorKind, Actors
+from ctxdrive_sumo.world.map import Obstacle
+
+SUN_DIR = np.array([0.35, 0.25, 0.9]) / np.linalg.norm([0.35, 0.25, 0.9])  # world frame, towards the sun
+AMBIENT = 0.55
+MAX_FACE_M = 8.0  # longest side face of an extruded footprint
+
+CAR_COLOURS = np.array([(200, 30, 30), (30, 60, 160), (230, 230, 230), (25, 25, 25), (150, 150, 155),
+                        (20, 110, 60), (230, 180, 30), (110, 20, 30), (70, 120, 190), (240, 120, 20),
+                        (90, 70, 50), (180, 200, 210)], dtype=np.float64)
+CLOTHES = np.array([(40, 40, 90), (150, 30, 30), (30, 100, 50), (200, 190, 160), (60, 60, 60),
+                    (180, 120, 40), (90, 40, 110)], dtype=np.float64)
+FACADES = np.array([(150, 120, 100), (180, 170, 150), (120, 110, 110), (190, 160, 120), (100, 90, 80),
+                    (160, 150, 160)], dtype=np.float64)
+GLASS = (45, 55, 70)
+LAMP_OFF = (40, 40, 35)
+LAMP_ON = {CameraClass.RED_LIGHT: (255, 40, 30), CameraClass.YELLOW_LIGHT: (255, 200, 20),
+           CameraClass.GREEN_LIGHT: (40, 255, 90)}
+
+# Traffic-light structure (mast arm over each controlled approach), metres.
+HEAD_BOTTOM_M, HEAD_TOP_M, HEAD_WIDTH_M, HEAD_DEPTH_M = 4.8, 5.8, 0.35, 0.3
+LAMP_SIZE_M = 0.22
+LAMP_Z_M = (5.63, 5.30, 4.97)  # red, yellow, green
+ARM_TOP_M, POLE_SIDE_M, POLE_OUT_M = 5.95, 0.25, 1.0
+
+
+@dataclass(frozen=True, eq=False)
+class FaceSet:
+    """F planar faces: verts (F, K, 3), normal (F, 3), centre (F, 3), radius (F,), rgb (F, 3) uint8, cls (F,)."""
+
+    verts: np.ndarray
+    normal: np.ndarray
+    centre: np.ndarray
+    radius: np.ndarray
+    rgb: np.ndarray
+    cls: np.ndarray
+    convex: bool = True
+
+    def __len__(self) -> int:
+        return len(self.verts)
+
+    @classmethod
+    def build(cls, verts, normal, rgb, classes, convex: bool = True) -> "FaceSet":
+        verts = np.asarray(verts, dtype=np.float64)
+        if not verts.size:
+            return empty_faces(convex=convex)
+        centre = verts.mean(axis=1)
+        radius = np.linalg.norm(verts - centre[:, None], axis=2).max(axis=1)
+        return cls(verts, np.asarray(normal, dtype=np.float64).reshape(-1, 3), centre, radius,
+                   np.asarray(rgb).reshape(-1, 3).astype(np.uint8), np.asarray(classes, dtype=np.uint8).ravel(),
+                   convex)
+
+    @classmethod
+    def concat(cls, sets: list["FaceSet"]) -> "FaceSet":
+        sets = [s for s in sets if len(s)]
+        if not sets:
+            return empty_faces()
+        return cls(*(np.concatenate([getattr(s, f) for s in sets]) for f in
+                     ("verts", "normal", "centre", "radius", "rgb", "cls")), sets[0].convex)
+
+
+def empty_faces(k: int = 4, convex: bool = True) -> FaceSet:
+    return FaceSet(np.zeros((0, k, 3)), np.zeros((0, 3)), np.zeros((0, 3)), np.zeros(0),
+                   np.zeros((0, 3), np.uint8), np.zeros(0, np.uint8), convex)
+
+
+def shade(rgb: np.ndarray, normal: np.ndarray) -> np.ndarray:
+    """Flat Lambert shading of base colours (F, 3) by face normals (F, 3) -> (F, 3) uint8."""
+    light = AMBIENT + (1.0 - AMBIENT) * np.clip(normal @ SUN_DIR, 0.0, 1.0)
+    return np.clip(np.asarray(rgb, dtype=np.float64) * light[:, None], 0, 255).astype(np.uint8)
+
+
+def id_colour(ident: str, palette: np.ndarray) -> np.ndarray:
+    """A deterministic colour (3,) for an object id: a palette entry plus a small jitter."""
+    return id_colours([ident], palette)[0]
+
+
+def id_colours(idents, palette: np.ndarray) -> np.ndarray:
+    """(N, 3) float deterministic colours of N ids (crc32: the same in every process)."""
+    h = np.array([zlib.crc32(i.encode("utf-8")) for i in idents], dtype=np.int64)
+    jitter = ((h >> 8) % 21) - 10
+    return np.clip(palette[h % len(palette)] + jitter[:, None], 0, 255)
+
+
+# ---------------------------------------------------------------------------------- prisms
+def box_faces(corners: np.ndarray, z0: np.ndarray, z1: np.ndarray, side_rgb: np.ndarray, top_rgb: np.ndarray,
+              classes: np.ndarray) -> FaceSet:
+    """Side and top faces of N vertical boxes: corners (N, 4, 2) counter-clockwise, z0/z1 (N,)."""
+    n = len(corners)
+    a, b = corners, np.roll(corners, -1, axis=1)
+    verts = np.empty((n, 5, 4, 3))
+    for k, (xy, z) in enumerate(((a, z0), (b, z0), (b, z1), (a, z1))):
+        verts[:, :4, k, :2] = xy
+        verts[:, :4, k, 2] = z[:, None]
+    verts[:, 4, :, :2] = corners
+    verts[:, 4, :, 2] = z1[:, None]
+    edge = b - a
+    normals = np.zeros((n, 5, 3))
+    length = np.maximum(np.hypot(edge[..., 0], edge[..., 1]), 1e-9)
+    normals[:, :4, 0], normals[:, :4, 1] = edge[..., 1] / length, -edge[..., 0] / length
+    normals[:, 4, 2] = 1.0
+    base = np.empty((n, 5, 3))
+    base[:, :4] = side_rgb[:, None]
+    base[:, 4] = top_rgb
+    normals = normals.reshape(-1, 3)
+    return FaceSet.build(verts.reshape(-1, 4, 3), normals, shade(base.reshape(-1, 3), normals), np.repeat(classes, 5))
+
+
+def _ccw(footprint: np.ndarray) -> np.ndarray:
+    fp = np.asarray(footprint, dtype=np.float64)[:, :2]
+    if len(fp) > 3 and np.allclose(fp[0], fp[-1]):
+        fp = fp[:-1]
+    area2 = np.sum(fp[:, 0] * np.roll(fp[:, 1], -1) - np.roll(fp[:, 0], -1) * fp[:, 1])
+    return fp[::-1].copy() if area2 < 0 else fp
+
+
+def _subdivide(ring: np.ndarray, max_edge_m: float) -> np.ndarray:
+    """The closed ring (n, 2) with extra vertices so that no edge is longer than ``max_edge_m``."""
+    out = []
+    for a, b in zip(ring, np.roll(ring, -1, axis=0)):
+        k = max(1, int(np.ceil(np.hypot(*(b - a)) / max_edge_m)))
+        out.append(a + np.linspace(0.0, 1.0, k, endpoint=False)[:, None] * (b - a))
+    return np.concatenate(out)
+
+
+def ring_sides(footprint: np.ndarray, z0: float, z1: float, rgb, cls: int) -> FaceSet:
+    """The side quads of a polygon footprint (n, 2) extruded from z0 to z1 (outward normals).
+
+    Walls are cut into pieces of at most MAX_FACE_M, so that sorting faces by the
+    distance of their centres (painter's algorithm) stays right next to long walls.
+    """
+    fp = _subdivide(_ccw(footprint), MAX_FACE_M)
+    a, b = fp, np.roll(fp, -1, axis=0)
+    n = len(fp)
+    verts = np.stack([np.c_[a, np.full(n, z0)], np.c_[b, np.full(n, z0)], np.c_[b, np.full(n, z1)],
+                      np.c_[a, np.full(n, z1)]], axis=1)
+    edge = b - a
+    normals = np.c_[edge[:, 1], -edge[:, 0], np.zeros(n)]
+    normals /= np.maximum(np.linalg.norm(normals, axis=1, keepdims=True), 1e-9)
+    return FaceSet.build(verts, normals, shade(np.tile(np.asarray(rgb, float), (n, 1)), normals), np.full(n, cls))
+
+
+def caps(footprints: list[np.ndarray], z1: list[float], rgb: list, classes: list[int]) -> FaceSet:
+    """Top faces of extruded footprints, padded to one vertex count (repeating the last vertex)."""
+    if not footprints:
+        return empty_faces(convex=False)
+    rings = [_ccw(fp) for fp in footprints]
+    k = max(len(r) for r in rings)
+    verts = np.stack([np.c_[np.vstack([r, np.repeat(r[-1:], k - len(r), axis=0)]), np.full(k, z)]
+                      for r, z in zip(rings, z1)])
+    up = np.tile([0.0, 0.0, 1.0], (len(rings), 1))
+    return FaceSet.build(verts, up, shade(np.asarray(rgb, float), up), classes, convex=False)
+
+
+# ---------------------------------------------------------------------------------- obstacles
+_OBSTACLE_STYLE = {  # type -> (class, base colour or None for a per-id facade colour)
+    "building": (CameraClass.BUILDING, None),
+    "pole": (CameraClass.POLE, (130, 130, 130)),
+    "traffic_light_pole": (CameraClass.POLE, (90, 90, 90)),
+    "guardrail": (CameraClass.WALL, (170, 170, 175)),
+    "wall": (CameraClass.WALL, (150, 140, 130)),
+}
+
+
+def obstacle_faces(obstacles: tuple[Obstacle, ...]) -> tuple[FaceSet, FaceSet]:
+    """(side quads, top caps) of every obstacle.  Unknown types are drawn as buildings.
+
+    A tree is a trunk (0.3 m square at the footprint's centroid, lower 35 %) under a
+    canopy (the footprint, upper 70 %), both VEGETATION.
+    """
+    sides, tops, top_z, top_rgb, top_cls = [], [], [], [], []
+
+    def add(fp, z0, z1, rgb, cls):
+        sides.append(ring_sides(fp, z0, z1, rgb, cls))
+        tops.append(fp), top_z.append(z1), top_rgb.append(rgb), top_cls.append(int(cls))
+
+    for ob in obstacles:
+        z0, z1 = ob.z_m, ob.z_m + ob.height_m
+        if ob.type == "tree":
+            c = ob.polygon.mean(axis=0)
+            trunk = c + np.array([[0.15, 0.15], [-0.15, 0.15], [-0.15, -0.15], [0.15, -0.15]])
+            add(trunk, z0, z0 + 0.35 * ob.height_m, (95, 70, 45), CameraClass.VEGETATION)
+            green = id_colour(ob.id, np.array([(60, 110, 40), (80, 120, 50), (50, 95, 45)], float))
+            add(ob.polygon, z0 + 0.3 * ob.height_m, z1, green, CameraClass.VEGETATION)
+            continue
+        cls, rgb = _OBSTACLE_STYLE.get(ob.type, (CameraClass.BUILDING, None))
+        add(ob.polygon, z0, z1, id_colour(ob.id, FACADES) if rgb is None else rgb, cls)
+    return FaceSet.concat(sides), caps(tops, top_z, top_rgb, top_cls)
+
+
+# ---------------------------------------------------------------------------------- traffic lights
+@dataclass(frozen=True, eq=False)
+class Lamps:
+    """Three lamp quads per light strip (red, yellow, green from the top), facing oncoming traffic.
+
+    faces: unlit FaceSet of 3K quads; strip: (3K,) index into the LightStrips; slot: (3K,) 0/1/2.
+    """
+
+    faces: FaceSet
+    strip: np.ndarray
+    slot: np.ndarray
+
+
+def light_structures(strips: LightStrips) -> tuple[FaceSet, Lamps]:
+    """Mast-arm structures for the light strips: (static quads, lamps).
+
+    Each approach (edge) gets a pole 1 m outside its rightmost controlled lane and an
+    arm over the stop line; one head hangs over each strip (lane, direction group).
+    """
+    if not len(strips):
+        return empty_faces(), Lamps(empty_faces(), np.zeros(0, int), np.zeros(0, int))
+    quads = []
+    lamp_verts, lamp_strip, lamp_slot = [], [], []
+    hw, hd = HEAD_WIDTH_M / 2.0, HEAD_DEPTH_M / 2.0
+    for i in range(len(strips)):
+        c, h, left = strips.stop_xy[i], strips.heading[i], strips.left[i]
+        z = strips.z_m[i]
+        corners = np.array([c + h * hd + left * hw, c - h * hd + left * hw, c - h * hd - left * hw,
+                            c + h * hd - left * hw])
+        quads.append(ring_sides(corners, z + HEAD_BOTTOM_M, z + HEAD_TOP_M, (30, 30, 30),
+                                CameraClass.TRAFFIC_LIGHT))
+        face = c - h * (hd + 0.02)
+        for slot, lz in enumerate(LAMP_Z_M):
+            s = LAMP_SIZE_M / 2.0
+            lamp_verts.append([np.r_[face - left * s, z + lz - s], np.r_[face + left * s, z + lz - s],
+                               np.r_[face + left * s, z + lz + s], np.r_[face - left * s, z + lz + s]])
+            lamp_strip.append(i), lamp_slot.append(slot)
+    for edge in sorted(set(strips.edge_ids)):
+        quads.extend(_mast(strips, [i for i, e in enumerate(strips.edge_ids) if e == edge]))
+    normals = -np.repeat(strips.heading, 3, axis=0)
+    normals = np.c_[normals, np.zeros(len(normals))]
+    lamps = FaceSet.build(lamp_verts, normals, np.tile(LAMP_OFF, (len(normals), 1)),
+                          np.full(len(normals), CameraClass.TRAFFIC_LIGHT))
+    return FaceSet.concat(quads), Lamps(lamps, np.array(lamp_strip), np.array(lamp_slot))
+
+
+def _mast(strips: LightStrips, idx: list[int]) -> list[FaceSet]:
+    left = strips.left[idx[0]]
+    lateral = [(strips.stop_xy[i] @ left, i) for i in idx]
+    right_i, left_i = min(lateral)[1], max(lateral)[1]
+    z = float(strips.z_m[right_i])
+    base = strips.stop_xy[right_i] - left * (strips.half_width_m[right_i] + POLE_OUT_M)
+    h = strips.heading[right_i]
+    s = POLE_SIDE_M / 2.0
+    pole = np.array([base + h * s + left * s, base - h * s + left * s, base - h * s - left * s, base + h * s - left * s])
+    tip = strips.stop_xy[left_i] + left * strips.half_width_m[left_i]
+    a = 0.08
+    arm = np.array([tip + h * a, base + h * a, base - h * a, tip - h * a])
+    return [ring_sides(pole, z, z + ARM_TOP_M, (90, 90, 90), CameraClass.POLE),
+            ring_sides(arm, z + HEAD_TOP_M, z + ARM_TOP_M, (90, 90, 90), CameraClass.POLE)]
+
+
+def lamp_faces(lamps: Lamps, strip_cls: np.ndarray) -> FaceSet:
+    """The lamps with the lit ones coloured: ``strip_cls`` (K,) BevClass per strip (0 = dark)."""
+    cls = lamps.faces.cls.copy()
+    rgb = lamps.faces.rgb.copy()
+    lit_cls = strip_cls[lamps.strip]
+    want = np.array([CameraClass.RED_LIGHT, CameraClass.YELLOW_LIGHT, CameraClass.GREEN_LIGHT])[lamps.slot]
+    on = lit_cls == want
+    cls[on] = want[on]
+    rgb[on] = np.array([LAMP_ON[CameraClass(c)] for c in want[on]], dtype=np.uint8).reshape(-1, 3)
+    f = lamps.faces
+    return FaceSet(f.verts, f.normal, f.centre, f.radius, rgb, cls, True)
+
+
+# ---------------------------------------------------------------------------------- actors
+def actor_faces(actors: Actors) -> FaceSet:
+    """Boxes of all actors: cars get a body and a glass cabin, other vehicles one box, pedestrians
+    an upright box of at least 0.3 x 0.4 m; classes CAR / PEDESTRIAN."""
+    if not len(actors):
+        return empty_faces()
+    kind = actors.kind
+    ped = kind == ActorKind.PEDESTRIAN
+    length = np.where(ped, np.maximum(actors.length, 0.3), actors.length)
+    width = np.where(ped, np.maximum(actors.width, 0.4), actors.width)
+    colours = np.where(ped[:, None], id_colours(actors.ids, CLOTHES), id_colours(actors.ids, CAR_COLOURS))
+    classes = np.where(ped, CameraClass.PEDESTRIAN, CameraClass.CAR)
+    car = kind == ActorKind.CAR
+    body_top = actors.z + np.where(car, 0.55, 1.0) * actors.height
+    corners = box_corners(actors.xy, actors.yaw, length, width)
+    sets = [box_faces(corners, actors.z, body_top, colours, colours, classes)]
+    if car.any():
+        heading = np.stack([np.cos(actors.yaw[car]), np.sin(actors.yaw[car])], axis=1)
+        cab = box_corners(actors.xy[car] - 0.1 * length[car, None] * heading, actors.yaw[car],
+                          0.5 * length[car], 0.9 * width[car])
+        glass = np.tile(GLASS, (int(car.sum()), 1)).astype(float)
+        sets.append(box_faces(cab, body_top[car], actors.z[car] + actors.height[car], glass, colours[car],
+                              classes[car]))
+    return FaceSet.concat(sets)

@@ -1,0 +1,114 @@
+"""Traffic-light geometry shared by the BEV and the cameras.
+
+SUMO gives one state per *link* (one char of the light's state string per link
+index), so one incoming lane can show red for its left turn and green straight
+ahead.  We draw one stop-line strip per (incoming lane, direction group): the
+region just before the lane's stop line is split across the lane width into one
+sub-strip per direction, ordered like painted arrows (U-turn and left on the left,
+straight in the middle, right on the right), and each sub-strip takes the state of
+its links.  When all links agree (the usual case) this is one full-width strip.
+Links of one group that disagree are merged to the most restrictive state.
+
+State chars: 'r' red, 's' (stop, then go) and 'u' (red-yellow) count as red;
+'y' yellow; 'G'/'g' green; 'o'/'O' (off) and lights missing from the snapshot are
+not drawn.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Mapping
+
+import numpy as np
+
+from ctxdrive_sumo.sensors.classes import BevClass
+from ctxdrive_sumo.sensors.geometry import end_frame
+from ctxdrive_sumo.world.map import WorldMap
+
+#: Left-to-right order of SUMO link directions across a lane.
+DIRECTION_ORDER = {"t": 0, "l": 1, "L": 2, "s": 3, "R": 4, "r": 5}
+
+_STATE_CLASS = {"r": BevClass.RED_LIGHT, "s": BevClass.RED_LIGHT, "u": BevClass.RED_LIGHT,
+                "y": BevClass.YELLOW_LIGHT,
+                "G": BevClass.GREEN_LIGHT, "g": BevClass.GREEN_LIGHT}
+_RESTRICTIVENESS = {BevClass.GREEN_LIGHT: 1, BevClass.YELLOW_LIGHT: 2, BevClass.RED_LIGHT: 3}
+
+
+@dataclass(frozen=True, eq=False)
+class LightStrips:
+    """K stop-line strips, struct of arrays, world frame.
+
+    Attributes:
+        lane_ids: (K,) incoming lane of each strip.
+        edge_ids: (K,) its edge.
+        links: (K,) tuple of (tls_id, link_index) pairs the strip shows.
+        stop_xy: (K, 2) centre of the strip's piece of the stop line, m.
+        heading: (K, 2) unit driving direction at the stop line.
+        left: (K, 2) unit normal to the left of the driving direction.
+        half_width_m: (K,) half of the strip's width across the lane.
+        z_m: (K,) elevation of the lane end.
+    """
+
+    lane_ids: tuple[str, ...]
+    edge_ids: tuple[str, ...]
+    links: tuple[tuple[tuple[str, int], ...], ...]
+    stop_xy: np.ndarray
+    heading: np.ndarray
+    left: np.ndarray
+    half_width_m: np.ndarray
+    z_m: np.ndarray
+
+    def __len__(self) -> int:
+        return len(self.lane_ids)
+
+    def polygons(self, length_m: float, inset_m: float = 0.0) -> np.ndarray:
+        """(K, 4, 2) strip rectangles from the stop line back ``length_m`` along the lane,
+        each side moved inwards by ``inset_m``."""
+        back = self.heading * max(length_m - inset_m, 1e-3)
+        side = self.left * np.maximum(self.half_width_m - inset_m, 1e-3)[:, None]
+        s = self.stop_xy - self.heading * inset_m
+        return np.stack([s + side, s + side - back, s - side - back, s - side], axis=1)
+
+
+def light_strips(world: WorldMap) -> LightStrips:
+    """The stop-line strips of every traffic-light-controlled incoming lane of ``world``."""
+    rows = []
+    for lane_id in sorted(world.links_from):
+        links = [k for k in world.links_from[lane_id] if k.tls_id and k.tls_index >= 0]
+        lane = world.lanes.get(lane_id)
+        if not links or lane is None or len(lane.shape) < 2:
+            continue
+        groups: dict[int, list[tuple[str, int]]] = {}
+        for k in links:
+            groups.setdefault(DIRECTION_ORDER.get(k.direction, 3), []).append((k.tls_id, k.tls_index))
+        end, heading, left = end_frame(lane.shape[:, :2])
+        n = len(groups)
+        part = lane.width_m / n
+        for j, order in enumerate(sorted(groups)):
+            lateral = lane.width_m / 2.0 - (j + 0.5) * part  # + is left
+            rows.append((lane_id, lane.edge_id, tuple(groups[order]), end + left * lateral, heading, left,
+                         part / 2.0, float(lane.shape[-1, 2])))
+    if not rows:
+        z = np.zeros((0, 2))
+        return LightStrips((), (), (), z, z, z, np.zeros(0), np.zeros(0))
+    cols = list(zip(*rows))
+    return LightStrips(tuple(cols[0]), tuple(cols[1]), tuple(cols[2]), np.array(cols[3]), np.array(cols[4]),
+                       np.array(cols[5]), np.array(cols[6], dtype=np.float64), np.array(cols[7]))
+
+
+def state_class(tls_states: Mapping[str, str], links: tuple[tuple[str, int], ...]) -> int:
+    """The BevClass a strip shows for these link states (most restrictive), 0 when unknown/off."""
+    best = 0
+    for tls_id, index in links:
+        state = tls_states.get(tls_id)
+        if state is None or index >= len(state):
+            continue
+        cls = _STATE_CLASS.get(state[index])
+        if cls is not None and (best == 0 or _RESTRICTIVENESS[cls] > _RESTRICTIVENESS[BevClass(best)]):
+            best = int(cls)
+    return best
+
+
+def strip_classes(strips: LightStrips, tls_states: Mapping[str, str], which: np.ndarray) -> np.ndarray:
+    """(len(which),) uint8 BevClass of strips ``which`` (indices) under ``tls_states``."""
+    return np.array([state_class(tls_states, strips.links[i]) for i in which], dtype=np.uint8)
