@@ -13,7 +13,7 @@ from typing import Sequence
 
 from ctxdrive_sumo.hooks import Callback, RouteStart, RunInfo
 from ctxdrive_sumo.monitor import Monitor, protocol_config
-from ctxdrive_sumo.routes import plan_route
+from ctxdrive_sumo.routes import RoutePlan
 from ctxdrive_sumo.runner import EpisodeConfig, RouteOutcome, run_routes
 from ctxdrive_sumo.scenario import Scenario
 from ctxdrive_sumo.world.map import WorldMap
@@ -23,18 +23,16 @@ def _agent_label(spec: str) -> str:
     return spec if ":" not in spec else spec.rsplit(":", 1)[1] + " (" + Path(spec.rsplit(":", 1)[0]).name + ")"
 
 
-def evaluate(opts, scenario: Scenario, world: WorldMap, specs, agent, out_dir: Path,
+def evaluate(opts, scenario: Scenario, world: WorldMap, plans: Sequence[RoutePlan], agent, out_dir: Path,
              extra_callbacks: Sequence[Callback] = ()) -> list:
-    """Run ``agent`` on ``specs`` and write the reports into ``out_dir``; returns all records.
+    """Run ``agent`` on the planned routes and write the reports into ``out_dir``; returns all records.
 
-    Routes are planned before anything runs, so a bad route fails the run at once.
     With ``opts.resume`` the records already in ``out_dir`` are kept and their routes skipped.
     """
     from ctxdrive_sumo.cli.progress import ProgressCallback, results_table
     from ctxdrive_sumo.report import ReportWriter, load_completed
 
     protocol = protocol_config(opts.protocol)
-    plans = [plan_route(world, spec) for spec in specs]
     seed = opts.seed if opts.seed is not None else scenario.seed
     run = RunInfo(scenario=scenario.name, scenario_path=scenario.cfg_path, out_dir=Path(out_dir),
                   agent=_agent_label(opts.agent), seed=seed, protocol=protocol.name,

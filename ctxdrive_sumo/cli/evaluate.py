@@ -122,6 +122,7 @@ def default_out_dir(scenario_name: str) -> Path:
 def run(opts: EvalOptions) -> int:
     from ctxdrive_sumo.agents.loader import create_agent
     from ctxdrive_sumo.evaluation import evaluate
+    from ctxdrive_sumo.routes import plan_route
     from ctxdrive_sumo.scenario import load_scenario
     from ctxdrive_sumo.world.map import load_world
 
@@ -130,9 +131,10 @@ def run(opts: EvalOptions) -> int:
     world = load_world(scenario.net_path, scenario.additional_files)
     if opts.check:
         return check_routes(scenario, world, specs)
+    plans = [plan_route(world, spec) for spec in specs]  # a bad route fails before anything runs
     agent = create_agent(opts.agent, opts.agent_config)
     try:
-        records = evaluate(opts, scenario, world, specs, agent,
+        records = evaluate(opts, scenario, world, plans, agent,
                            out_dir=opts.out or default_out_dir(scenario.name))
     finally:
         destroy = getattr(agent, "destroy", None)
