@@ -11,6 +11,7 @@ import sys
 from pathlib import Path
 from typing import Sequence
 
+from ctxdrive_sumo.errors import UserError
 from ctxdrive_sumo.hooks import Callback, RouteStart, RunInfo
 from ctxdrive_sumo.monitor import Monitor, protocol_config
 from ctxdrive_sumo.routes import RoutePlan
@@ -30,7 +31,7 @@ def evaluate(opts, scenario: Scenario, world: WorldMap, plans: Sequence[RoutePla
     With ``opts.resume`` the records already in ``out_dir`` are kept and their routes skipped.
     """
     from ctxdrive_sumo.cli.progress import ProgressCallback, results_table
-    from ctxdrive_sumo.report import ReportWriter, load_completed
+    from ctxdrive_sumo.report import RESULTS_JSON, ReportWriter, load_resume
 
     protocol = protocol_config(opts.protocol)
     seed = opts.seed if opts.seed is not None else scenario.seed
@@ -38,9 +39,15 @@ def evaluate(opts, scenario: Scenario, world: WorldMap, plans: Sequence[RoutePla
                   agent=_agent_label(opts.agent), seed=seed, protocol=protocol.name,
                   route_ids=tuple(p.route_id for p in plans), repetitions=opts.repetitions)
     planned = [(p.route_id, rep) for rep in range(opts.repetitions) for p in plans]
-    previous = load_completed(run.out_dir, planned) if opts.resume else []
-    writer = ReportWriter(run.out_dir, previous=previous, resume=opts.resume)
-    callbacks: list[Callback] = [writer]
+    sensor_names = list(getattr(agent, "sensors", lambda: [])())
+    if opts.resume:
+        state = load_resume(run.out_dir, planned, protocol.name)
+        previous, done = list(state.records), set(state.done)
+    else:
+        if (run.out_dir / RESULTS_JSON).exists():
+            raise UserError(f"{run.out_dir}: already holds a run; continue it with --resume or pick another --out")
+        previous, done = [], set()
+    callbacks: list[Callback] = [ReportWriter(run.out_dir, prior_records=previous, sensors=sensor_names)]
     if not opts.quiet:
         callbacks.append(ProgressCallback())
     if opts.video:
@@ -48,7 +55,6 @@ def evaluate(opts, scenario: Scenario, world: WorldMap, plans: Sequence[RoutePla
         callbacks.append(VideoWriterCallback(run.out_dir / "videos"))
     callbacks.extend(extra_callbacks)
 
-    sensor_names = list(getattr(agent, "sensors", lambda: [])())
     make_sensors = None
     if sensor_names:
         from ctxdrive_sumo.sensors.suite import SensorSuite
@@ -60,7 +66,6 @@ def evaluate(opts, scenario: Scenario, world: WorldMap, plans: Sequence[RoutePla
             extra["error"] = outcome.error
         return outcome.record.with_run_info(route, wall_time_s=outcome.wall_time_s, **extra)
 
-    done = {rec.key for rec in previous}
     new = run_routes(run, scenario, world, plans, agent,
                      make_monitor=lambda w, plan: Monitor(w, plan, protocol, scenario.step_length_s),
                      make_sensors=make_sensors, callbacks=callbacks,

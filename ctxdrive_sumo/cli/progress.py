@@ -43,9 +43,9 @@ class ProgressCallback(Callback):
 
     def on_route_end(self, route: RouteStart, record) -> None:
         if self.enabled:
-            rc = float(getattr(record, "route_completion", 0.0))
-            self._draw(route, rc, float(getattr(record, "sim_time_s", 0.0)),
-                       float(getattr(record, "wall_time_s", 0.0)), end=f"  {getattr(record, 'status', '')}\n")
+            error = record.extra.get("error", "")
+            self._draw(route, record.route_completion_pct, record.sim_time_s, record.wall_time_s,
+                       end=f"  {record.status}{f' ({error})' if error else ''}\n")
 
     def _draw(self, route: RouteStart, pct: float, sim_s: float, wall_s: float, end: str) -> None:
         filled = int(round(BAR_WIDTH * max(0.0, min(100.0, pct)) / 100.0))
@@ -59,25 +59,23 @@ class ProgressCallback(Callback):
 
 def results_table(records: Sequence) -> str:
     """A plain-text table of per-route results (what sumo-eval prints at the end)."""
+    from ctxdrive_sumo.monitor import EventType
+
+    labels = ((EventType.COLLISION_PEDESTRIAN, "ped"), (EventType.COLLISION_VEHICLE, "veh"),
+              (EventType.COLLISION_LAYOUT, "layout"), (EventType.RED_LIGHT, "red"), (EventType.STOP_SIGN, "stop"))
     header = f"{'route':>8} {'rep':>3}  {'status':<40} {'DS':>6} {'RC':>6} {'IP':>5}  infractions"
     lines = [header, "-" * len(header)]
     for r in records:
-        counts = []
-        for key, label in (("collisions_pedestrian", "ped"), ("collisions_vehicle", "veh"),
-                           ("collisions_layout", "layout"), ("red_light", "red"), ("stop_sign", "stop")):
-            n = int(getattr(r, key, 0) or 0)
-            if n:
-                counts.append(f"{label} {n}")
-        off = float(getattr(r, "outside_route_lanes_pct", 0.0) or 0.0)
-        if off > 0:
-            counts.append(f"off-lane {off:.1f}%")
+        counts = r.counts
+        items = [f"{label} {counts[t]}" for t, label in labels if counts[t]]
+        if r.outside_lanes_pct > 0:
+            items.append(f"off-lane {r.outside_lanes_pct:.1f}%")
         lines.append(f"{r.route_id:>8} {r.repetition:>3}  {r.status:<40} {r.driving_score:6.2f} "
-                     f"{r.route_completion:6.2f} {r.infraction_penalty:5.3f}  {', '.join(counts) or '-'}")
+                     f"{r.route_completion_pct:6.2f} {r.infraction_penalty:5.3f}  {', '.join(items) or '-'}")
     if records:
         n = len(records)
-        ds = sum(r.driving_score for r in records) / n
-        rc = sum(r.route_completion for r in records) / n
-        ip = sum(r.infraction_penalty for r in records) / n
+        mean = lambda attr: sum(getattr(r, attr) for r in records) / n  # noqa: E731
         lines.append("-" * len(header))
-        lines.append(f"{'mean':>8} {'':>3}  {f'{n} route(s)':<40} {ds:6.2f} {rc:6.2f} {ip:5.3f}")
+        lines.append(f"{'mean':>8} {'':>3}  {f'{n} route(s)':<40} {mean('driving_score'):6.2f} "
+                     f"{mean('route_completion_pct'):6.2f} {mean('infraction_penalty'):5.3f}")
     return "\n".join(lines)

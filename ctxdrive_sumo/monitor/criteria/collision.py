@@ -1,0 +1,160 @@
+"""CollisionTest (LB1 §2.1), with SUMO boxes instead of a CARLA collision sensor.
+
+A contact is a positive-area overlap of the ego's oriented box with another
+actor's box, or with an obstacle polygon of the static layout, where the
+vertical extents [z, z + height] overlap too.  Sidewalks are lanes, not
+obstacles, so driving onto one is never a collision.
+
+Classification (SUMO-ised): pedestrians -> pedestrian (0.50); every other actor
+kind (car, truck, motorcycle, bicycle: CARLA's 'vehicle.*') -> vehicle (0.60);
+obstacles -> layout (0.65).
+
+Deduplication as LB1: a contact with the last counted other actor is ignored
+until 5 s have passed since the last counted collision; a contact within 3 m of
+a stored collision location (the ego centre when it was counted) is ignored; a
+stored location is forgotten once the ego is > 5 m from it.  Obstacles behave
+like CARLA statics (id 0): they never become the "last id".  Contacts found at
+the same tick are taken in order pedestrians, vehicles, layout, each by
+distance, so the location rule keeps the most severe one.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ctxdrive_sumo.monitor.criteria.base import Criterion, RouteContext, register
+from ctxdrive_sumo.monitor.events import Event, EventType, collision_message
+from ctxdrive_sumo.monitor.geometry import box_corners_one, box_polygon_overlap, boxes_overlap
+from ctxdrive_sumo.monitor.lane_index import BoxGrid
+from ctxdrive_sumo.sim.snapshot import ActorKind, Actors, EgoState, WorldSnapshot
+
+
+#: Obstacles are found by a grid query this far around the ego centre: more than any ego's half diagonal.
+OBSTACLE_QUERY_MARGIN_M = 8.0
+
+
+def z_overlap(z0, h0, z1, h1) -> np.ndarray:
+    """Vertical extents [z0, z0 + h0] and [z1, z1 + h1] overlap (broadcasting) -> bool."""
+    return (np.asarray(z1) <= z0 + h0) & (np.asarray(z0) <= np.asarray(z1) + np.asarray(h1))
+
+
+def actor_contacts(ego: EgoState, actors: Actors) -> np.ndarray:
+    """Indices of actors whose boxes overlap the ego's (2-D box and vertical extent), nearest first.
+
+    A vectorised bounding-circle prefilter (the largest actor's half diagonal) leaves
+    the exact separating-axis test to the few actors that can touch the ego.
+    """
+    if len(actors) == 0:
+        return np.zeros(0, dtype=np.int64)
+    dx, dy = actors.xy[:, 0] - ego.xy[0], actors.xy[:, 1] - ego.xy[1]
+    d2 = dx * dx + dy * dy
+    reach = 0.5 * math.hypot(ego.length, ego.width) + 0.5 * math.hypot(actors.length.max(), actors.width.max())
+    cand = np.flatnonzero(d2 < reach * reach)
+    if cand.size == 0:
+        return cand
+    cand = cand[z_overlap(ego.z, ego.height, actors.z[cand], actors.height[cand])]
+    if cand.size == 0:
+        return cand
+    box = (float(ego.xy[0]), float(ego.xy[1]), float(ego.yaw), float(ego.length), float(ego.width))
+    hit = [int(i) for i in cand if boxes_overlap(box, (float(actors.xy[i, 0]), float(actors.xy[i, 1]),
+                                                         float(actors.yaw[i]), float(actors.length[i]),
+                                                         float(actors.width[i])))]
+    return np.asarray(sorted(hit, key=lambda i: d2[i]), dtype=np.int64)
+
+
+class ObstacleSet:
+    """The layout obstacles near a route, with axis-aligned bounds for a vectorised prefilter."""
+
+    def __init__(self, ctx: RouteContext):
+        obstacles = [o for o in ctx.world.obstacles if len(o.polygon) >= 3]
+        lo = np.array([o.polygon.min(axis=0) for o in obstacles]).reshape(-1, 2)
+        hi = np.array([o.polygon.max(axis=0) for o in obstacles]).reshape(-1, 2)
+        xmin, ymin, xmax, ymax = ctx.region
+        keep = np.flatnonzero((hi[:, 0] >= xmin) & (lo[:, 0] <= xmax) & (hi[:, 1] >= ymin) & (lo[:, 1] <= ymax))
+        self.obstacles = [obstacles[i] for i in keep]
+        self.lo, self.hi = lo[keep], hi[keep]
+        self.z = np.array([o.z_m for o in self.obstacles], dtype=np.float64)
+        self.height = np.array([o.height_m for o in self.obstacles], dtype=np.float64)
+        self.grid = BoxGrid(self.lo, self.hi, OBSTACLE_QUERY_MARGIN_M)
+        self._bounds = [(lo[0], lo[1], hi[0], hi[1], z, z + h) for lo, hi, z, h in
+                        zip(self.lo.tolist(), self.hi.tolist(), self.z.tolist(), self.height.tolist())]
+
+    def contacts(self, ego: EgoState) -> list[int]:
+        """Indices of obstacles the ego box overlaps (exact polygon test after a bounds prefilter)."""
+        x, y = float(ego.xy[0]), float(ego.xy[1])
+        cand = self.grid.query((x, y))
+        if cand.size == 0:
+            return []
+        r = 0.5 * math.hypot(ego.length, ego.width)
+        if r > OBSTACLE_QUERY_MARGIN_M:
+            raise ValueError(f"ego half diagonal {r:.1f} m exceeds the obstacle grid margin")
+        z0, z1 = ego.z, ego.z + ego.height
+        hits, corners = [], None
+        for i in cand.tolist():
+            lox, loy, hix, hiy, zlo, zhi = self._bounds[i]
+            if hix <= x - r or lox >= x + r or hiy <= y - r or loy >= y + r or zhi < z0 or zlo > z1:
+                continue
+            if corners is None:
+                corners = box_corners_one(x, y, ego.yaw, ego.length, ego.width)
+            if box_polygon_overlap(corners, self.obstacles[i].polygon):
+                hits.append(i)
+        return hits
+
+
+@register
+class Collision(Criterion):
+    """Ego collisions with actors and the static layout (see module docstring)."""
+
+    name = "collision"
+
+    def __init__(self, ctx: RouteContext):
+        super().__init__(ctx)
+        self.obstacles = ObstacleSet(ctx)
+        self.last_id: str | None = None
+        self.last_tick = 0
+        self.locations: list[tuple[float, float]] = []
+
+    def _forget(self, snap: WorldSnapshot) -> None:
+        cfg, x, y = self.ctx.config, float(snap.ego.xy[0]), float(snap.ego.xy[1])
+        if self.locations:
+            self.locations = [p for p in self.locations
+                              if (p[0] - x) ** 2 + (p[1] - y) ** 2 <= cfg.collision_max_area_m ** 2]
+        if self.last_id is not None and self.ctx.seconds(snap.tick - self.last_tick) > cfg.collision_max_id_time_s:
+            self.last_id = None
+
+    def _contacts(self, snap: WorldSnapshot) -> list[tuple[EventType, str, str, bool]]:
+        """(event type, other id, other type, is static) of every contact, most severe first."""
+        ego, actors = snap.ego, snap.actors
+        found = []
+        for i in actor_contacts(ego, actors):
+            kind = ActorKind(int(actors.kind[i]))
+            etype = EventType.COLLISION_PEDESTRIAN if kind == ActorKind.PEDESTRIAN else EventType.COLLISION_VEHICLE
+            found.append((etype, actors.ids[i], actors.type_ids[i], False))
+        found.sort(key=lambda c: c[0] != EventType.COLLISION_PEDESTRIAN)  # stable: nearest first within a kind
+        for i in self.obstacles.contacts(ego):
+            ob = self.obstacles.obstacles[i]
+            found.append((EventType.COLLISION_LAYOUT, ob.id, ob.type, True))
+        return found
+
+    def update(self, snap: WorldSnapshot) -> list[Event]:
+        self._forget(snap)
+        contacts = self._contacts(snap)
+        if not contacts:
+            return []
+        cfg = self.ctx.config
+        x, y, z = float(snap.ego.xy[0]), float(snap.ego.xy[1]), float(snap.ego.z)
+        events = []
+        for etype, other_id, other_type, static in contacts:
+            if not static and other_id == self.last_id:
+                continue
+            if any((p[0] - x) ** 2 + (p[1] - y) ** 2 <= cfg.collision_min_area_m ** 2 for p in self.locations):
+                continue
+            events.append(self.event(etype, snap, x, y, z, other_actor_id=other_id, other_actor_type=other_type,
+                                     message=collision_message(other_type, other_id, x, y, z)))
+            self.last_tick = snap.tick
+            self.locations.append((x, y))
+            if not static:
+                self.last_id = other_id
+        return events
