@@ -4,7 +4,8 @@ One tick (DESIGN.md):
 1. snapshot of the world at tick t (subscriptions, one call site: ``SumoSession.snapshot``);
 2. render the sensors the agent declared; build the Observation;
 3. ``agent.run_step(obs) -> Control``;
-4. integrate the ego dynamics and ``moveToXY`` the ego;
+4. integrate the ego dynamics (stopped rigidly by solid contacts, see ``contact.py``) and
+   ``moveToXY`` the ego;
 5. the monitor judges the snapshot of tick t;
 6. ``simulationStep``.
 """
@@ -19,6 +20,7 @@ from typing import Callable, Sequence
 import numpy as np
 
 from ctxdrive_sumo.agents.api import AgentRoute, Observation, yaw_to_compass
+from ctxdrive_sumo.contact import ContactModel
 from ctxdrive_sumo.control import Control
 from ctxdrive_sumo.errors import SimulationError
 from ctxdrive_sumo.frames import world_to_ego
@@ -94,6 +96,7 @@ def run_episode(scenario: Scenario, world: WorldMap, route: RouteStart, agent, m
     session = SumoSession(scenario, SessionConfig(seed=seed, gui=config.gui,
                                                   context_radius_m=config.context_radius_m), config.ego)
     planner = TargetPointPlanner(route.plan.sparse, config.target_planner)
+    contact = ContactModel(world, route.plan, dt)
     wall0 = time.perf_counter()
     agent_time, tick, status, snap, error = 0.0, 0, None, None, ""
     max_ticks = int(round((route.timeout_s + 60.0) / dt))  # hard stop should a monitor never end it
@@ -127,7 +130,7 @@ def run_episode(scenario: Scenario, world: WorldMap, route: RouteStart, agent, m
                                                      verdict.route_completion_pct, time.perf_counter() - wall0))
             if verdict.done or tick >= max_ticks:
                 break
-            ego = step_bicycle(ego, control, config.ego, dt)
+            ego = contact.resolve(snap, step_bicycle(ego, control, config.ego, dt))
             session.apply_ego(ego)
             session.step()
             tick += 1

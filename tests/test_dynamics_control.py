@@ -109,3 +109,34 @@ def test_pid_tracks_straight_and_90_degree_turn_in_closed_loop():
     assert abs(np.mean(speeds) - speed_ref) < 0.5 and np.max(speeds) < speed_ref * 1.1 + 0.3
     assert max(lateral) < 0.8  # the 15 m arc is cut by well under a lane's half width
     assert state.y > 50 and abs(state.yaw - math.pi / 2) < math.radians(5)
+
+
+def arc_path(radius_m: float):
+    """20 m east, a 90-degree left arc, 30 m north: fine (0.05 m) and ~1 m samples with arc lengths."""
+    straight = np.stack([np.arange(-20, 0, 0.05), np.zeros(400)], -1)
+    th = np.arange(0, math.pi / 2, 0.05 / radius_m)
+    arc = np.stack([radius_m * np.sin(th), radius_m - radius_m * np.cos(th)], -1)
+    north = np.stack([np.full(600, radius_m), np.arange(radius_m, radius_m + 30, 0.05)], -1)
+    fine = np.concatenate([straight, arc, north])
+    s = np.concatenate([[0], np.cumsum(np.hypot(*np.diff(fine, axis=0).T))])
+    idx = np.searchsorted(s, np.arange(0, s[-1], 1.0))
+    return fine, fine[idx], s[idx]
+
+
+@pytest.mark.parametrize("radius_m, speed_mps, tolerance_m", [(8.0, 3.0, 0.25), (15.0, 5.0, 0.2), (40.0, 10.0, 0.2)])
+def test_pure_pursuit_holds_the_ego_on_a_turn(radius_m, speed_mps, tolerance_m):
+    from dataclasses import replace
+    from ctxdrive_sumo.control.lateral import PathTracker
+    fine, xy, s = arc_path(radius_m)
+    tracker = PathTracker(xy, s, SPEC)
+    state = EgoDynamicsState(-20.0, 0.4, 0.0, speed_mps=speed_mps)  # starts 0.4 m off the path
+    worst = 0.0
+    for tick in range(int(60 / DT)):
+        tracker.locate((state.x, state.y))
+        steer = tracker.steer((state.x, state.y), state.yaw, speed_mps)
+        state = replace(step_bicycle(state, Control(steer=steer), SPEC, DT), speed_mps=speed_mps)
+        if tick * DT > 2.0:  # after the initial offset is taken out
+            worst = max(worst, float(np.min(np.hypot(*(fine - [state.x, state.y]).T))))
+        if state.y > radius_m + 25:
+            break
+    assert state.y > radius_m + 25 and worst < tolerance_m

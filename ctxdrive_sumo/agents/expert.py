@@ -3,7 +3,7 @@
 It reads the world snapshot, the dense route and the static map, and drives like a
 careful human:
 
-* lateral: pure pursuit on the dense route (look-ahead grows with speed);
+* lateral: pure pursuit at the rear axle on the dense route (``control/lateral.py``);
 * speed: the lane's speed limit capped at ``cruise_speed_mps``, slower in junctions
   and curves (lateral-acceleration bound), and a comfortable braking profile to every
   stop point ahead;
@@ -31,6 +31,7 @@ import numpy as np
 
 from ctxdrive_sumo.agents.api import Agent, AgentRoute, Observation
 from ctxdrive_sumo.control import Control
+from ctxdrive_sumo.control.lateral import PathTracker, PursuitConfig
 from ctxdrive_sumo.sim.dynamics import EgoVehicleSpec
 from ctxdrive_sumo.sim.snapshot import WorldSnapshot
 
@@ -60,6 +61,7 @@ class ExpertConfig:
     preview_s: float = 0.5  # speed limits are met where the ego will be this much later
     hazard_period_ticks: int = 2  # forecast actors every this many ticks (10 Hz), reuse in between
     spec: EgoVehicleSpec = field(default_factory=EgoVehicleSpec)
+    pursuit: PursuitConfig = field(default_factory=PursuitConfig)
 
     def __post_init__(self):
         if min(self.cruise_speed_mps, self.comfort_decel_mps2, self.accel_mps2, self.hazard_step_s) <= 0:
@@ -101,6 +103,7 @@ class ExpertAgent(Agent):
         self._xy = plan.xyz[:, :2].copy()
         self._s = plan.s_m
         self._index = 0
+        self._tracker = PathTracker(self._xy, self._s, cfg.spec, cfg.pursuit)
         speed = np.array([min(cfg.cruise_speed_mps, world.lanes[lid].speed_mps) for lid in plan.lane_ids])
         internal = np.array([world.lanes[lid].is_internal for lid in plan.lane_ids])
         speed = np.where(internal, np.minimum(speed, cfg.junction_speed_mps), speed)
@@ -144,7 +147,8 @@ class ExpertAgent(Agent):
             raise RuntimeError("the expert needs set_route() and a privileged observation")
         cfg = self.config
         ego = snap.ego
-        s_ego = self._locate(ego.xy)
+        s_ego = self._tracker.locate(ego.xy)
+        self._index = self._tracker.index
         v = max(0.0, ego.speed_mps)
         self._v_now = v
         s_front = s_ego + 0.5 * ego.length
@@ -160,43 +164,8 @@ class ExpertAgent(Agent):
             self._wait_time = 0.0
         limits.append(yield_v)
         target = max(0.0, min(limits))
-        steer = self._steer(ego, s_ego, v)
+        steer = self._tracker.steer(ego.xy, ego.yaw, v)
         return self._longitudinal(target, v, steer)
-
-    def _locate(self, xy: np.ndarray) -> float:
-        """Arc length of the ego on the plan; the search only moves forward (within a window)."""
-        lo = max(0, self._index - 5)
-        hi = min(len(self._xy), self._index + 60)
-        d2 = np.sum((self._xy[lo:hi] - xy) ** 2, axis=1)
-        j = lo + int(np.argmin(d2))
-        best = float(self._s[j])
-        best_d = math.inf
-        for a in (j - 1, j):  # project onto the two segments around the closest point
-            if a < 0 or a + 1 >= len(self._xy):
-                continue
-            p, q = self._xy[a], self._xy[a + 1]
-            dx, dy = q[0] - p[0], q[1] - p[1]
-            seg2 = dx * dx + dy * dy
-            t = 0.0 if seg2 <= 0 else min(1.0, max(0.0, ((xy[0] - p[0]) * dx + (xy[1] - p[1]) * dy) / seg2))
-            ex, ey = p[0] + t * dx - xy[0], p[1] + t * dy - xy[1]
-            if ex * ex + ey * ey < best_d:
-                best_d, best = ex * ex + ey * ey, float(self._s[a] + t * (self._s[a + 1] - self._s[a]))
-        self._index = int(np.searchsorted(self._s, best, side="right") - 1)
-        return best
-
-    def _steer(self, ego, s_ego: float, v: float) -> float:
-        spec = self.config.spec
-        look = float(np.clip(3.0 + 0.6 * v, 4.0, 12.0))
-        s_aim = min(s_ego + look, float(self._s[-1]))
-        aim = np.array([np.interp(s_aim, self._s, self._xy[:, 0]), np.interp(s_aim, self._s, self._xy[:, 1])])
-        d = aim - ego.xy
-        c, s = math.cos(ego.yaw), math.sin(ego.yaw)
-        x, y = d[0] * c + d[1] * s, -d[0] * s + d[1] * c
-        if s_aim >= self._s[-1] - 1e-6 and x < 1.0:
-            return 0.0
-        curvature = 2.0 * y / max(x * x + y * y, 1e-6)
-        delta = math.atan(spec.wheelbase_m * curvature)
-        return float(np.clip(-delta / spec.max_steer_rad, -1.0, 1.0))
 
     def _profile_speed(self, s_ego: float, v: float) -> float:
         """Fastest speed now from which every limit ahead can be met at comfortable braking."""

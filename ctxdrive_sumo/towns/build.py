@@ -1,0 +1,94 @@
+"""Build a town's scenario files from its generator (deterministic, seeded).
+
+Outputs in ``out_dir`` (normally ``scenarios/``):
+``src/<town>/`` (plain XML + ``.netccfg``), ``<town>.net.xml``, ``<town>.obstacles.add.xml``,
+``<town>.vehicles.rou.xml``, ``<town>.persons.rou.xml``, and per route set
+``<stem>.sumocfg`` + ``<stem>.routes.xml``.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from ctxdrive_sumo.towns import egoroutes, obstacles, sumo_tools, traffic
+from ctxdrive_sumo.towns.config import TownConfig
+from ctxdrive_sumo.towns.roadgraph import RoadGraph
+
+PARTS = ("net", "obstacles", "traffic", "routes", "cfg")
+STEP_LENGTH_S = 0.05
+TIME_TO_TELEPORT_S = 240
+
+
+def read_net(path: Path):
+    """A sumolib net with internal lanes (imported lazily)."""
+    import sumolib
+
+    return sumolib.net.readNet(str(path), withInternal=True)
+
+
+def build_town(cfg: TownConfig, out_dir: Path, parts: tuple[str, ...] = PARTS,
+               log=print) -> dict[str, Path]:
+    """Build the requested ``parts`` of ``cfg`` into ``out_dir``; returns the files written."""
+    out_dir.mkdir(parents=True, exist_ok=True)
+    name = cfg.name
+    net_path = out_dir / f"{name}.net.xml"
+    files: dict[str, Path] = {}
+    if "net" in parts:
+        netccfg = cfg.build_spec().write(out_dir / "src" / name)
+        sumo_tools.netconvert(netccfg, net_path)
+        files["net"] = net_path
+        log(f"{name}: network -> {net_path}")
+    net = None
+    if "obstacles" in parts:
+        net = net or read_net(net_path)
+        obs = obstacles.generate(net, cfg.obstacles, cfg.seed)
+        files["obstacles"] = out_dir / f"{name}.obstacles.add.xml"
+        obstacles.write(obs, files["obstacles"])
+        log(f"{name}: {len(obs)} obstacles")
+    if "traffic" in parts:
+        files["vehicles"] = out_dir / f"{name}.vehicles.rou.xml"
+        files["persons"] = out_dir / f"{name}.persons.rou.xml"
+        nv = traffic.generate_vehicles(net_path, files["vehicles"], cfg.traffic)
+        npers = traffic.generate_persons(net_path, files["persons"], cfg.traffic)
+        log(f"{name}: {nv} vehicles, {npers} persons")
+    if "routes" in parts:
+        net = net or read_net(net_path)
+        graph = RoadGraph(net)
+        elevated = {e for e, edge in graph.edges.items() if edge.getType() in cfg.elevated_types}
+        for spec in cfg.route_sets:
+            routes = egoroutes.generate(graph, spec, elevated)
+            files[spec.stem] = out_dir / f"{spec.stem}.routes.xml"
+            egoroutes.write(files[spec.stem], name, routes)
+            km = sum(p.length_m for _, p, _ in routes) / 1000
+            log(f"{spec.stem}: {len(routes)} routes, {km:.1f} km")
+    if "cfg" in parts:
+        for spec in cfg.route_sets:
+            path = out_dir / f"{spec.stem}.sumocfg"
+            path.write_text(sumocfg_text(name), encoding="utf-8")
+            files[f"{spec.stem}.sumocfg"] = path
+    return files
+
+
+def sumocfg_text(town: str) -> str:
+    """A plain SUMO configuration for ``town`` (opens unchanged in sumo and sumo-gui)."""
+    return f"""<?xml version="1.0" encoding="UTF-8"?>
+<configuration>
+    <input>
+        <net-file value="{town}.net.xml"/>
+        <route-files value="{town}.vehicles.rou.xml,{town}.persons.rou.xml"/>
+        <additional-files value="{town}.obstacles.add.xml"/>
+    </input>
+    <time>
+        <begin value="0"/>
+        <step-length value="{STEP_LENGTH_S}"/>
+    </time>
+    <processing>
+        <time-to-teleport value="{TIME_TO_TELEPORT_S}"/>
+        <collision.action value="warn"/>
+        <collision.check-junctions value="true"/>
+    </processing>
+    <random_number>
+        <seed value="0"/>
+    </random_number>
+</configuration>
+"""

@@ -1,0 +1,5 @@
+<types>
+    <type id="arterial" numLanes="2" speed="13.89" priority="4" width="3.20"/>
+    <type id="boulevard" numLanes="3" speed="13.89" priority="5" width="3.20"/>
+    <type id="side" numLanes="1" speed="8.33" priority="2" width="3.20"/>
+</types>
