@@ -5,6 +5,12 @@ Subcommands (one function each, so others can be added beside them):
 - ``build [TOWN ...]``: regenerate networks, obstacle files, background traffic, ego route
   sets and sumocfg files from the committed generators (deterministic, seeded).
 - ``make-routes [TOWN ...]``: only the ego route sets (and their sumocfg files).
+- ``import-map TownXX.xodr --out DIR``: a CARLA OpenDRIVE map -> SUMO network, background
+  traffic and a sumocfg (see ``ctxdrive_sumo/carla_import.py``).
+- ``import-routes routes.xml --net X.net.xml --out X.routes.xml``: a Leaderboard route file
+  in the CARLA frame -> our sidecar in the SUMO frame.
+- ``check SCENARIO.sumocfg``: plan and describe every route without driving it
+  (the same as ``sumo-eval --check``).
 """
 
 from __future__ import annotations
@@ -47,6 +53,37 @@ def cmd_make_routes(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_import_map(args: argparse.Namespace) -> int:
+    """CARLA OpenDRIVE map -> <name>.net.xml, traffic, <name>.sumocfg in --out."""
+    from ctxdrive_sumo.carla_import import import_map
+
+    m = import_map(Path(args.xodr), Path(args.out), args.name, vehicles=args.vehicles, persons=args.persons,
+                   seed=args.seed)
+    print(f"wrote {m.net}, {m.vehicles.name}, {m.persons.name}, {m.sumocfg.name}\n"
+          f"next: sumo-scenario import-routes ROUTES.xml --net {m.net} --out {m.sumocfg.with_suffix('')}.routes.xml")
+    return 0
+
+
+def cmd_import_routes(args: argparse.Namespace) -> int:
+    """Leaderboard route file (CARLA frame) -> sidecar (SUMO frame), ids and towns kept."""
+    from ctxdrive_sumo.carla_import import import_routes
+
+    routes = import_routes(Path(args.routes), Path(args.net), Path(args.out), town=args.town)
+    print(f"wrote {len(routes)} route(s) to {args.out}")
+    return 0
+
+
+def cmd_check(args: argparse.Namespace) -> int:
+    """Plan and describe every route of a scenario (length, junctions, turns, lane changes, problems)."""
+    from ctxdrive_sumo.cli.evaluate import check_routes
+    from ctxdrive_sumo.scenario import load_scenario
+    from ctxdrive_sumo.world.map import load_world
+
+    scenario = load_scenario(args.scenario, args.routes)
+    world = load_world(scenario.net_path, scenario.additional_files)
+    return check_routes(scenario, world, scenario.read_routes())
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="sumo-scenario", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
@@ -59,6 +96,24 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("towns", nargs="*", metavar="TOWN")
     p.add_argument("--out", default="scenarios")
     p.set_defaults(func=cmd_make_routes)
+    p = sub.add_parser("import-map", help="CARLA OpenDRIVE map -> SUMO network, traffic and sumocfg")
+    p.add_argument("xodr", help="TownXX.xodr")
+    p.add_argument("--out", required=True, help="output folder")
+    p.add_argument("--name", help="file stem (default: the .xodr stem)")
+    p.add_argument("--vehicles", type=int, default=120, help="background vehicles at t = 0 (Leaderboard Town05: 120)")
+    p.add_argument("--persons", type=int, default=60, help="pedestrians at t = 0")
+    p.add_argument("--seed", type=int, default=1, help="seed of the traffic generation")
+    p.set_defaults(func=cmd_import_map)
+    p = sub.add_parser("import-routes", help="Leaderboard route file (CARLA frame) -> sidecar (SUMO frame)")
+    p.add_argument("routes", help="e.g. routes_devtest.xml")
+    p.add_argument("--net", required=True, help="the SUMO network the routes are for (its netOffset is used)")
+    p.add_argument("--out", required=True, help="the sidecar to write, <stem>.routes.xml beside <stem>.sumocfg")
+    p.add_argument("--town", help="keep only the routes of this town (e.g. Town01)")
+    p.set_defaults(func=cmd_import_routes)
+    p = sub.add_parser("check", help="plan and describe a scenario's routes without driving them")
+    p.add_argument("scenario")
+    p.add_argument("--routes", help="ego route file instead of the sidecar")
+    p.set_defaults(func=cmd_check)
     return parser
 
 
@@ -67,9 +122,5 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return args.func(args)
     except UserError as exc:
-        print(f"sumo-scenario: {exc}", file=sys.stderr)
+        print(f"sumo-scenario: error: {exc}", file=sys.stderr)
         return 2
-
-
-if __name__ == "__main__":
-    sys.exit(main())
