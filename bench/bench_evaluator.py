@@ -1,11 +1,14 @@
 """Evaluator speed against bare SUMO on the same scenario, same seed, same traffic, in one run.
 
     python bench/bench_evaluator.py scenarios/town05_long.sumocfg --route-id 16 --seconds 120
+    python bench/bench_evaluator.py scenarios/town05_long.sumocfg --sensors   # + the four sensors
 
 Prints the steps per second of (a) bare libsumo stepping the scenario and (b) the
 evaluator driving the expert with the monitor and no sensors, and their ratio
-(b / a).  Runs alternate a/b/a/b... and the medians are compared, so slow
-phases of a shared machine hit both sides.  Target (issue 2): ratio >= 0.7.
+(b / a); with ``--sensors`` also (c) the same closed loop rendering the BEV and the
+three cameras every tick, and the ratio c / b.  Runs alternate a/b/c/a/b/c... and
+the medians are compared, so slow phases of a shared machine hit every side.
+Targets: b / a >= 0.7 (issue 2), c / b >= 0.4 (issue 5).
 """
 
 from __future__ import annotations
@@ -15,12 +18,15 @@ import statistics
 import time
 from pathlib import Path
 
+import cv2
+
 from ctxdrive_sumo.agents.expert import ExpertAgent
-from ctxdrive_sumo.hooks import RouteStart, RunInfo
+from ctxdrive_sumo.hooks import Callback, RouteStart, RunInfo
 from ctxdrive_sumo.monitor import Monitor, protocol_config
 from ctxdrive_sumo.routes import plan_route
 from ctxdrive_sumo.runner import EpisodeConfig, run_episode
 from ctxdrive_sumo.scenario import load_scenario
+from ctxdrive_sumo.sensors.suite import SensorSuite
 from ctxdrive_sumo.sim.dynamics import EgoVehicleSpec
 from ctxdrive_sumo.sim.session import SessionConfig, SumoSession
 from ctxdrive_sumo.world.map import load_world
@@ -34,17 +40,31 @@ def bare(scenario, steps: int, seed: int) -> float:
         return steps / (time.perf_counter() - t0)
 
 
-def evaluator(scenario, world, plan, steps: int, seed: int, make_sensors=None, sensor_names=()) -> float:
-    """Ticks per second of the closed loop (expert, monitor; sensors if given)."""
+class _Clock(Callback):
+    """Wall time of the first and the last tick: the loop's rate without the per-route set-up."""
+
+    def __init__(self):
+        self.first = self.last = None
+        self.ticks = 0
+
+    def on_step(self, step) -> None:
+        now = time.perf_counter()
+        self.first = now if self.first is None else self.first
+        self.last, self.ticks = now, self.ticks + 1
+
+
+def evaluator(scenario, world, plan, steps: int, seed: int, make_sensors=None) -> float:
+    """Ticks per second of the closed loop (expert, monitor; sensors if given), set-up excluded
+    as it is for the bare baseline (SUMO start, monitor and sensor set-up happen once per route)."""
     monitor = Monitor(world, plan, protocol_config("leaderboard-1.0"), scenario.step_length_s)
     run = RunInfo(scenario.name, scenario.cfg_path, Path("."), "expert", seed, "leaderboard-1.0",
                   (plan.route_id,), 1)
     route = RouteStart(run, plan.route_id, 0, 0, plan, world, monitor.timeout_s)
     agent = ExpertAgent()
     suite = make_sensors(world) if make_sensors else None
-    t0 = time.perf_counter()
-    out = run_episode(scenario, world, route, agent, monitor, suite, (), EpisodeConfig(max_ticks=steps), seed)
-    return (out.ticks + 1) / (time.perf_counter() - t0)
+    clock = _Clock()
+    run_episode(scenario, world, route, agent, monitor, suite, (clock,), EpisodeConfig(max_ticks=steps), seed)
+    return (clock.ticks - 1) / (clock.last - clock.first)
 
 
 def main(argv=None) -> None:
@@ -53,6 +73,7 @@ def main(argv=None) -> None:
     p.add_argument("--route-id", help="route to drive (default: the first)")
     p.add_argument("--seconds", type=float, default=120.0, help="simulated seconds per measurement")
     p.add_argument("--repeats", type=int, default=3)
+    p.add_argument("--sensors", action="store_true", help="also run with the BEV and the three cameras on")
     args = p.parse_args(argv)
     scenario = load_scenario(args.scenario)
     world = load_world(scenario.net_path, scenario.additional_files)
@@ -60,15 +81,24 @@ def main(argv=None) -> None:
     spec = next(s for s in specs if args.route_id in (None, s.route_id))
     plan = plan_route(world, spec)
     steps = int(round(args.seconds / scenario.step_length_s))
-    a, b = [], []
+    cv2.setNumThreads(1)
+    names = ("bev", "rgb_left", "rgb_front", "rgb_right")
+    with_sensors = lambda w: SensorSuite(w, names)  # noqa: E731
+    a, b, c = [], [], []
     for _ in range(args.repeats):
         a.append(bare(scenario, steps, scenario.seed))
         b.append(evaluator(scenario, world, plan, steps, scenario.seed))
+        if args.sensors:
+            c.append(evaluator(scenario, world, plan, steps, scenario.seed, make_sensors=with_sensors))
     ma, mb = statistics.median(a), statistics.median(b)
     print(f"scenario {scenario.name}, route {plan.route_id}, {steps} steps x {args.repeats}")
     print(f"bare libsumo          : {ma:8.0f} steps/s  ({ma * scenario.step_length_s:5.1f}x real time)")
     print(f"sumo-eval, expert     : {mb:8.0f} steps/s  ({mb * scenario.step_length_s:5.1f}x real time)")
     print(f"ratio evaluator / bare: {mb / ma:8.2f}   (target >= 0.7)")
+    if c:
+        mc = statistics.median(c)
+        print(f"sumo-eval, + 4 sensors: {mc:8.0f} steps/s  ({mc * scenario.step_length_s:5.1f}x real time)")
+        print(f"ratio sensors on / off: {mc / mb:8.2f}   (target >= 0.4)")
 
 
 if __name__ == "__main__":

@@ -45,7 +45,7 @@ class EpisodeConfig:
     ego: EgoVehicleSpec = field(default_factory=EgoVehicleSpec)
     target_planner: TargetPlannerConfig = field(default_factory=TargetPlannerConfig)
     gui: bool = False
-    context_radius_m: float = 80.0
+    context_radius_m: float = 60.0
     max_ticks: int | None = None  # stop a route after this many ticks (benchmarks, smoke runs)
 
 

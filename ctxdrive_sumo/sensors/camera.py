@@ -26,7 +26,7 @@ import cv2
 import numpy as np
 
 from ctxdrive_sumo.sensors.config import CameraConfig
-from ctxdrive_sumo.sensors.scene import FaceSet, Lamps, light_structures, obstacle_faces
+from ctxdrive_sumo.sensors.scene import FaceGrid, FaceSet, Lamps, light_structures, obstacle_faces
 from ctxdrive_sumo.sensors.signals import LightStrips
 from ctxdrive_sumo.sensors.static_raster import StaticRaster
 from ctxdrive_sumo.world.map import WorldMap
@@ -94,15 +94,16 @@ class CameraStatic:
     raster: StaticRaster
     texture: np.ndarray
     strips: LightStrips
-    quads: FaceSet  # obstacle sides, traffic-light structures
-    caps: FaceSet  # obstacle tops (non-convex polygons)
+    quads: FaceGrid  # obstacle sides, traffic-light structures
+    caps: FaceGrid  # obstacle tops (non-convex polygons)
     lamps: Lamps
 
 
 def build_camera_static(world: WorldMap, raster: StaticRaster, strips: LightStrips) -> CameraStatic:
     sides, tops = obstacle_faces(world.obstacles)
     structures, lamps = light_structures(strips)
-    return CameraStatic(raster, ground_texture(raster), strips, FaceSet.concat([sides, structures]), tops, lamps)
+    return CameraStatic(raster, ground_texture(raster), strips, FaceGrid(FaceSet.concat([sides, structures])),
+                        FaceGrid(tops), lamps)
 
 
 @dataclass(frozen=True, eq=False)

@@ -43,8 +43,11 @@ def _outside(pc: np.ndarray, view: CameraView) -> np.ndarray:
             | (f * y + (cy + 0.5) * z < 0).all(1) | (f * y + (cy - h + 0.5) * z > 0).all(1))
 
 
-def _collect(fs: FaceSet, bias_m: float, pose: CameraPose, view: CameraView) -> _Draws | None:
-    """Cull, clip and project one face set; None when nothing of it is visible."""
+def _collect(fs: FaceSet, bias_m, pose: CameraPose, view: CameraView) -> _Draws | None:
+    """Cull, clip and project one face set; None when nothing of it is visible.
+
+    ``bias_m``: sort-distance bias, a scalar or one value per face (F,).
+    """
     cfg = view.cfg
     if not len(fs):
         return None
@@ -71,7 +74,8 @@ def _collect(fs: FaceSet, bias_m: float, pose: CameraPose, view: CameraView) -> 
     plane = np.c_[n_c, np.einsum("ij,ij->i", n_c, c_c)]
     fog = np.clip((dist[idx] - cfg.fog_start_m) / (cfg.far_m - cfg.fog_start_m), 0.0, 1.0)[:, None]
     rgb = (fs.rgb[idx] * (1.0 - fog) + HAZE * fog).astype(np.uint8)
-    return _Draws(dist[idx] + bias_m, polys, rgb, fs.cls[idx], plane, fs.convex)
+    bias = bias_m[idx] if np.ndim(bias_m) else bias_m
+    return _Draws(dist[idx] + bias, polys, rgb, fs.cls[idx], plane, fs.convex)
 
 
 def _ground(static: CameraStatic, view: CameraView, pose: CameraPose, ground_z: float, outputs) -> dict:
@@ -140,19 +144,24 @@ def _face_depth(depth: np.ndarray, ids: np.ndarray, plane: np.ndarray, view: Cam
     depth[rows, cols] = np.clip(z, view.cfg.near_m, view.cfg.max_depth_m)
 
 
-def frame_faces(static: CameraStatic, snapshot: WorldSnapshot, far_m: float) -> list[tuple[FaceSet, float]]:
-    """The per-frame face sets shared by all cameras: (face set, sort bias m)."""
+def frame_faces(static: CameraStatic, snapshot: WorldSnapshot, far_m: float) -> list[tuple[FaceSet, object]]:
+    """The per-frame face sets shared by all cameras: (face set, sort bias m: scalar or per face).
+
+    Everything convex goes into one set (fewer, larger array passes per camera); the
+    non-convex obstacle tops are the second.
+    """
     ego = snapshot.ego
-    sets = [(static.quads, 0.0), (static.caps, 0.0), (actor_faces(snapshot.actors), 0.0)]
     strips = static.strips
     if len(strips) and snapshot.tls_states:
         near = np.flatnonzero(np.hypot(*(strips.stop_xy - ego.xy).T) <= far_m)
         cls = np.zeros(len(strips), np.uint8)
         cls[near] = strip_classes(strips, snapshot.tls_states, near)
-        sets.append((lamp_faces(static.lamps, cls), _LAMP_BIAS_M))
+        lamps = lamp_faces(static.lamps, cls)
     else:
-        sets.append((static.lamps.faces, _LAMP_BIAS_M))
-    return sets
+        lamps = static.lamps.faces
+    convex = [static.quads.near(ego.xy, far_m), actor_faces(snapshot.actors), lamps]
+    bias = np.concatenate([np.zeros(len(convex[0]) + len(convex[1])), np.full(len(lamps), _LAMP_BIAS_M)])
+    return [(FaceSet.concat(convex), bias), (static.caps.near(ego.xy, far_m), 0.0)]
 
 
 def render_view(static: CameraStatic, view: CameraView, snapshot: WorldSnapshot,

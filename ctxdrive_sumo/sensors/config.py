@@ -137,7 +137,7 @@ class CameraConfig:
     crop_width_px: int = 256
     crop_height_px: int = 256
     near_m: float = 0.1
-    far_m: float = 150.0
+    far_m: float = 100.0
     fog_start_m: float = 60.0
     max_depth_m: float = 1000.0
 

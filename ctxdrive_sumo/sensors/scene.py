@@ -79,6 +79,43 @@ class FaceSet:
                      ("verts", "normal", "centre", "radius", "rgb", "cls")), sets[0].convex)
 
 
+def take_faces(fs: FaceSet, idx: np.ndarray) -> FaceSet:
+    """The faces ``idx`` of a face set."""
+    return FaceSet(fs.verts[idx], fs.normal[idx], fs.centre[idx], fs.radius[idx], fs.rgb[idx], fs.cls[idx],
+                   fs.convex)
+
+
+class FaceGrid:
+    """Face centres bucketed in square cells, to pick the faces near the ego once per frame."""
+
+    def __init__(self, fs: FaceSet, cell_m: float = 25.0):
+        self.faces, self.cell = fs, cell_m
+        self._cells: dict[tuple[int, int], np.ndarray] = {}
+        if len(fs):
+            keys = np.floor(fs.centre[:, :2] / cell_m).astype(np.int64)
+            order = np.lexsort((keys[:, 1], keys[:, 0]))
+            k = keys[order]
+            cut = np.flatnonzero(np.any(np.diff(k, axis=0) != 0, axis=1)) + 1
+            for group in np.split(order, cut):
+                self._cells[tuple(keys[group[0]])] = group
+        self.max_radius = float(fs.radius.max()) if len(fs) else 0.0
+
+    def near(self, xy, radius_m: float) -> FaceSet:
+        """The faces whose bounding sphere reaches within ``radius_m`` of ``xy`` (2-D)."""
+        if not self._cells:
+            return self.faces
+        r = radius_m + self.max_radius
+        lo = np.floor((np.asarray(xy) - r) / self.cell).astype(int)
+        hi = np.floor((np.asarray(xy) + r) / self.cell).astype(int)
+        parts = [self._cells[(i, j)] for i in range(lo[0], hi[0] + 1) for j in range(lo[1], hi[1] + 1)
+                 if (i, j) in self._cells]
+        if not parts:
+            return take_faces(self.faces, np.zeros(0, dtype=np.int64))
+        idx = np.concatenate(parts)
+        d = np.hypot(*(self.faces.centre[idx, :2] - xy).T) - self.faces.radius[idx]
+        return take_faces(self.faces, np.sort(idx[d < radius_m]))
+
+
 def empty_faces(k: int = 4, convex: bool = True) -> FaceSet:
     return FaceSet(np.zeros((0, k, 3)), np.zeros((0, 3)), np.zeros((0, 3)), np.zeros(0),
                    np.zeros((0, 3), np.uint8), np.zeros(0, np.uint8), convex)

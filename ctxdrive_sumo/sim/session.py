@@ -30,6 +30,9 @@ from ctxdrive_sumo.sim.snapshot import Actors, ActorKind, EgoState, WorldSnapsho
 EGO_ID = "ego"
 EGO_TYPE = "ctxdrive_ego"
 EGO_ROUTE = "ctxdrive_ego_route"
+#: moveToXY looks for a lane within this distance of the ego (SUMO's default, 100 m, is slow
+#: on big nets); farther off the road the ego is placed off-network (lane ''), route kept.
+MATCH_THRESHOLD_M = 5.0
 
 _KIND_OF_VCLASS = {
     "pedestrian": ActorKind.PEDESTRIAN, "bicycle": ActorKind.BICYCLE, "moped": ActorKind.MOTORCYCLE,
@@ -51,7 +54,7 @@ class SessionConfig:
 
     seed: int = 0
     gui: bool = False
-    context_radius_m: float = 80.0
+    context_radius_m: float = 60.0
     clear_start_m: float = 6.0
 
     def __post_init__(self):
@@ -171,7 +174,7 @@ class SumoSession:
         """Move the SUMO ego to the dynamics pose (moveToXY takes the front bumper and a SUMO angle)."""
         fx, fy = centre_to_front((state.x, state.y), state.yaw, self.ego_spec.length_m)
         self._api.vehicle.moveToXY(EGO_ID, "", -1, float(fx), float(fy), yaw_to_sumo_angle(state.yaw),
-                                   keepRoute=2)
+                                   keepRoute=2, matchThreshold=MATCH_THRESHOLD_M)
         if self.config.gui:
             self._api.vehicle.setSpeed(EGO_ID, max(0.0, state.speed_mps))
 

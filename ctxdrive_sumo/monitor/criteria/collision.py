@@ -91,10 +91,14 @@ class ObstacleSet:
         if r > OBSTACLE_QUERY_MARGIN_M:
             raise ValueError(f"ego half diagonal {r:.1f} m exceeds the obstacle grid margin")
         z0, z1 = ego.z, ego.z + ego.height
+        # the ego box's own axis-aligned bounds: much tighter than the circle for poles beside it
+        c, s = abs(math.cos(ego.yaw)), abs(math.sin(ego.yaw))
+        ex = 0.5 * (ego.length * c + ego.width * s)
+        ey = 0.5 * (ego.length * s + ego.width * c)
         hits, corners = [], None
         for i in cand.tolist():
             lox, loy, hix, hiy, zlo, zhi = self._bounds[i]
-            if hix <= x - r or lox >= x + r or hiy <= y - r or loy >= y + r or zhi < z0 or zlo > z1:
+            if hix <= x - ex or lox >= x + ex or hiy <= y - ey or loy >= y + ey or zhi < z0 or zlo > z1:
                 continue
             if corners is None:
                 corners = box_corners_one(x, y, ego.yaw, ego.length, ego.width)
