@@ -33,7 +33,8 @@ from ctxdrive_sumo.agents.api import Agent, AgentRoute, Observation
 from ctxdrive_sumo.control import Control
 from ctxdrive_sumo.control.lateral import PathTracker, PursuitConfig
 from ctxdrive_sumo.sim.dynamics import EgoVehicleSpec
-from ctxdrive_sumo.sim.snapshot import WorldSnapshot
+from ctxdrive_sumo.routes.plan import RoadOption
+from ctxdrive_sumo.sim.snapshot import ActorKind, WorldSnapshot
 
 _RED = frozenset("rRu")
 _YELLOW = frozenset("yY")
@@ -57,6 +58,7 @@ class ExpertConfig:
     lateral_margin_m: float = 0.4
     yield_window_s: float = 1.5  # a priority foe arriving within (ego clear time + this) is waited for
     deadlock_after_s: float = 20.0  # stop yielding to SUMO foes after waiting this long
+    lane_change_gap_s: float = 3.0  # a car closing in on the target lane within this time is waited for
     stop_sign_wait_s: float = 1.0  # standstill at a stop sign before proceeding
     preview_s: float = 0.5  # speed limits are met where the ego will be this much later
     hazard_period_ticks: int = 2  # forecast actors every this many ticks (10 Hz), reuse in between
@@ -115,10 +117,13 @@ class ExpertAgent(Agent):
                        for k, i in enumerate(plan.link_start_index)]
         self._foes = [self._foe_links(world, link) for link in plan.links]
         self._stopped_at: set[int] = set()  # entries whose stop sign was honoured
-        self._no_yield: set[int] = set()  # entries where waiting for foes deadlocked
+        self._given_up: set = set()  # ("junction", k) / ("lane_change", j) where waiting deadlocked
+        change = np.isin(plan.options, (RoadOption.CHANGELANELEFT, RoadOption.CHANGELANERIGHT))
+        starts = np.flatnonzero(change & ~np.r_[False, change[:-1]])
+        ends = np.flatnonzero(change & ~np.r_[change[1:], False])
+        self._changes = [(float(plan.s_m[a]), float(plan.s_m[b]), plan.lane_ids[a]) for a, b in zip(starts, ends)]
         self._yaw_unwrapped = np.unwrap(plan.yaw)
         self._hazard_v: float | None = None
-        self._next_entry: int | None = None
         self._stop_timer = 0.0
         self._wait_time = 0.0
 
@@ -157,10 +162,11 @@ class ExpertAgent(Agent):
         if snap.tick % cfg.hazard_period_ticks == 0 or self._hazard_v is None:
             self._hazard_v = self._actor_speed(snap, s_ego, s_front, v)
         limits.append(self._hazard_v)
-        yield_v = self._yield_speed(snap, s_front, v)
+        yield_v, wait_for = min(self._yield_speed(snap, s_front, v), self._lane_change_speed(snap, s_ego, s_front, v),
+                                key=lambda t: t[0])
         self._wait_time = self._wait_time + snap.step_length_s if (v < 0.1 and yield_v < 0.1) else 0.0
         if self._wait_time >= cfg.deadlock_after_s:  # give up waiting here; the hazard check still guards
-            self._no_yield.add(self._next_entry)
+            self._given_up.add(wait_for)
             self._wait_time = 0.0
         limits.append(yield_v)
         target = max(0.0, min(limits))
@@ -235,13 +241,13 @@ class ExpertAgent(Agent):
         """Stop before the next junction while a foe with priority approaches or is inside it."""
         cfg = self.config
         k = next((k for k, (s, _) in enumerate(self._entries) if s >= s_front - 0.5), None)
-        self._next_entry = k
-        if k is None or k in self._no_yield or self._entries[k][0] - s_front > 50.0:
-            return math.inf
+        key = ("junction", k)
+        if k is None or key in self._given_up or self._entries[k][0] - s_front > 50.0:
+            return math.inf, None
         s_line, link = self._entries[k]
         foes = [(f, y) for f, y in self._foes[k] if self._ego_yields(snap, link, f, y)]
         if not foes:
-            return math.inf
+            return math.inf, None
         actors = snap.actors
         lanes = {}
         for i, lane in enumerate(actors.lane_ids):
@@ -252,17 +258,43 @@ class ExpertAgent(Agent):
         world = self._route.world
         for foe, _ in foes:
             for i in (i for via in foe.via_lanes for i in lanes.get(via, ())):
-                return self._stop_speed(s_line - cfg.stop_margin_m - s_front)  # a foe is inside
+                return self._stop_speed(s_line - cfg.stop_margin_m - s_front), key  # a foe is inside
             length = world.lanes[foe.from_lane].length_m
             for i in lanes.get(foe.from_lane, ()):
-                if actors.kind[i] == 4:  # a pedestrian on a shared lane is no junction foe
+                if actors.kind[i] == ActorKind.PEDESTRIAN:  # a pedestrian on a shared lane is no junction foe
                     continue
                 dist, speed = length - float(actors.lane_pos[i]), float(actors.speed[i])
                 if speed < 0.5 and dist > 3.0:
                     continue  # waiting at its line (light, sign, or for us)
                 if dist / max(speed, 0.5) < t_clear + cfg.yield_window_s:
-                    return self._stop_speed(s_line - cfg.stop_margin_m - s_front)
-        return math.inf
+                    return self._stop_speed(s_line - cfg.stop_margin_m - s_front), key
+        return math.inf, None
+
+    def _lane_change_speed(self, snap: WorldSnapshot, s_ego: float, s_front: float, v: float):
+        """Wait before a planned lane change while a vehicle is beside the ego in the target lane,
+        or closes in on it from behind there within ``lane_change_gap_s``."""
+        j = next((j for j, (s0, s1, _) in enumerate(self._changes) if s_ego < 0.5 * (s0 + s1)), None)
+        key = ("lane_change", j)
+        if j is None or key in self._given_up or self._changes[j][0] - s_front > 40.0:
+            return math.inf, None
+        s0, s1, lane = self._changes[j]
+        actors, ego, cfg = snap.actors, snap.ego, self.config
+        idx = [i for i, lid in enumerate(actors.lane_ids) if lid == lane and actors.kind[i] != ActorKind.PEDESTRIAN]
+        if not idx:
+            return math.inf, None
+        lo = int(np.searchsorted(self._s, s_ego - 40.0))
+        hi = int(np.searchsorted(self._s, s1 + 20.0)) + 1
+        if hi - lo < 2:
+            return math.inf, None
+        s_a, _ = _segment_project(actors.xy[idx], self._xy[lo:hi], self._s[lo:hi])
+        for i, sa in zip(idx, s_a):
+            half = 0.5 * (ego.length + actors.length[i]) + cfg.gap_m
+            ahead, v_a = sa - s_ego, float(actors.speed[i])
+            beside = -half < ahead < half + max(0.0, v - v_a) * cfg.lane_change_gap_s
+            closing = ahead <= -half and (v_a - v) * cfg.lane_change_gap_s > -ahead - half
+            if beside or closing:
+                return self._stop_speed(s0 - s_front), key
+        return math.inf, None
 
     def _actor_speed(self, snap: WorldSnapshot, s_ego: float, s_front: float, v: float) -> float:
         """Speed limit from actors forecast into the ego's corridor along the route."""
