@@ -326,29 +326,33 @@ def recompute(run_dir: str | Path) -> Recomputed:
 
     IP = 0.5^ped x 0.6^veh x 0.65^layout x 0.7^red x stop^stops x (1 - pct/100), with the
     penalties of the row's protocol; DS = RC x IP.  Means are over the planned entries
-    (from results.json ``progress``; missing entries count 0).
+    (from results.json ``progress``; missing entries count 0).  The CSV is read with
+    pandas, a path independent of the writer's own reader.
     """
+    import pandas as pd
+
     run_dir = Path(run_dir)
-    rows = read_routes_csv(run_dir / ROUTES_CSV)
-    ips, dss = [], []
-    for row in rows:
-        cfg = protocol_config(row["protocol"])
-        ip = (cfg.penalty_pedestrian ** row["collisions_pedestrian"] * cfg.penalty_vehicle ** row["collisions_vehicle"]
-              * cfg.penalty_layout ** row["collisions_layout"] * cfg.penalty_red_light ** row["red_light"]
-              * cfg.penalty_stop ** row["stop_sign"] * (1.0 - row["outside_route_lanes_pct"] / 100.0))
-        ips.append(ip)
-        dss.append(max(row["route_completion"] * ip, 0.0))
-    total = len(rows)
+    df = pd.read_csv(run_dir / ROUTES_CSV)
+    configs = {name: protocol_config(name) for name in df["protocol"].unique()} if len(df) else {}
+    factor = {col: df["protocol"].map({n: getattr(c, attr) for n, c in configs.items()}).astype(float)
+              for col, attr in (("collisions_pedestrian", "penalty_pedestrian"), ("collisions_vehicle", "penalty_vehicle"),
+                                ("collisions_layout", "penalty_layout"), ("red_light", "penalty_red_light"),
+                                ("stop_sign", "penalty_stop"))}
+    ip = (1.0 - df["outside_route_lanes_pct"] / 100.0).astype(float)
+    for col, f in factor.items():
+        ip = ip * f ** df[col]
+    ds = (df["route_completion"] * ip).clip(lower=0.0)
+    total = len(df)
     results = run_dir / RESULTS_JSON
     if results.exists():
         total = int(json.loads(results.read_text(encoding="utf-8"))["_checkpoint"]["progress"][1])
     n = max(total, 1)
-    km = max(sum(row["route_completion"] / 100.0 * row["route_length_m"] / 1000.0 for row in rows), 0.001)
+    km = max(float((df["route_completion"] / 100.0 * df["route_length_m"] / 1000.0).sum()), 0.001)
     return Recomputed(
-        infraction_penalty=tuple(ips), driving_score=tuple(dss),
-        means={"driving_score_mean": sum(dss) / n, "infraction_penalty_mean": sum(ips) / n,
-               "route_completion_mean": sum(row["route_completion"] for row in rows) / n},
-        rates_per_km={f"{COUNT_COLUMNS[c].value}_per_km": sum(row[c] for row in rows) / km for c in COUNT_COLUMNS},
+        infraction_penalty=tuple(ip.tolist()), driving_score=tuple(ds.tolist()),
+        means={"driving_score_mean": float(ds.sum()) / n, "infraction_penalty_mean": float(ip.sum()) / n,
+               "route_completion_mean": float(df["route_completion"].sum()) / n},
+        rates_per_km={f"{COUNT_COLUMNS[c].value}_per_km": float(df[c].sum()) / km for c in COUNT_COLUMNS},
     )
 
 
