@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -183,3 +184,15 @@ def test_ego_is_stopped_by_a_wall_not_driven_through(agents, lane_net, tmp_path)
     assert row["collisions_layout"] == 1  # it hit the wall once and stayed there
     assert row["status"] == "Failed - Agent got blocked"
     assert row["route_completion"] < (150 - 40) / 360 * 100
+
+
+@pytest.mark.skipif(shutil.which("xvfb-run") is None or not TOWN05_SHORT.exists(),
+                    reason="needs xvfb-run (a virtual display) for sumo-gui")
+def test_gui_run_through_traci_gives_the_same_result(tmp_path):
+    """--gui drives sumo-gui through traci; the scores equal the libsumo run's."""
+    cmd = ["xvfb-run", "-a", sys.executable, "-c",
+           "import sys; from ctxdrive_sumo.cli.evaluate import main; sys.exit(main())",
+           str(TOWN05_SHORT), "--route-ids", "1", "--gui", "-q", "--out", str(tmp_path / "gui")]
+    subprocess.run(cmd, check=True, timeout=300, capture_output=True, env={**os.environ, "PYTHONPATH": str(REPO)})
+    plain = evaluate(TOWN05_SHORT, tmp_path / "plain", "--route-ids", "1")
+    assert comparable(read_routes_csv(tmp_path / "gui" / "routes.csv")) == comparable(plain)
