@@ -17,6 +17,7 @@ import numpy as np
 from ctxdrive_sumo.errors import ScenarioError
 from ctxdrive_sumo.routes.plan import RouteSpec
 from ctxdrive_sumo.routes.xml import read_routes, write_routes
+from ctxdrive_sumo.scenario import sumocfg_text
 from ctxdrive_sumo.towns import sumo_tools
 
 #: netconvert options for CARLA's OpenDRIVE maps: every lane type (so sidewalks come in),
@@ -114,23 +115,5 @@ def import_map(xodr: Path, out_dir: Path, name: str | None = None, vehicles: int
     generate_vehicles(net, veh, params)
     generate_persons(net, per, params)
     cfg = out_dir / f"{name}.sumocfg"
-    cfg.write_text(f"""<?xml version="1.0" encoding="UTF-8"?>
-<configuration>
-    <input>
-        <net-file value="{net.name}"/>
-        <route-files value="{veh.name},{per.name}"/>
-    </input>
-    <time>
-        <begin value="0"/>
-        <step-length value="0.05"/>
-    </time>
-    <processing>
-        <time-to-teleport value="300"/>
-        <collision.action value="warn"/>
-    </processing>
-    <random_number>
-        <seed value="0"/>
-    </random_number>
-</configuration>
-""")
+    cfg.write_text(sumocfg_text(net.name, (veh.name, per.name)), encoding="utf-8")
     return ImportedMap(net=net, sumocfg=cfg, vehicles=veh, persons=per)

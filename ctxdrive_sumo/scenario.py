@@ -83,6 +83,33 @@ def load_scenario(cfg_path: str | Path, routes_path: str | Path | None = None) -
                     additional_files=additional, step_length_s=step_s, seed=seed, routes_path=sidecar)
 
 
+def sumocfg_text(net_file: str, route_files: tuple[str, ...], additional_files: tuple[str, ...] = (),
+                 time_to_teleport_s: int = 240) -> str:
+    """A plain SUMO configuration (paths relative to it) as this project writes them: step 0.05 s,
+    begin 0, seed 0, collisions only warned about; ``sumo`` and ``sumo-gui`` open it unchanged."""
+    additional = f'\n        <additional-files value="{",".join(additional_files)}"/>' if additional_files else ""
+    return f"""<?xml version="1.0" encoding="UTF-8"?>
+<configuration>
+    <input>
+        <net-file value="{net_file}"/>
+        <route-files value="{",".join(route_files)}"/>{additional}
+    </input>
+    <time>
+        <begin value="0"/>
+        <step-length value="{STEP_LENGTH_S}"/>
+    </time>
+    <processing>
+        <time-to-teleport value="{time_to_teleport_s}"/>
+        <collision.action value="warn"/>
+        <collision.check-junctions value="true"/>
+    </processing>
+    <random_number>
+        <seed value="0"/>
+    </random_number>
+</configuration>
+"""
+
+
 def parse_route_ids(text: str) -> list[str]:
     """'16,18-20' -> ['16', '18', '19', '20'] (ranges need integer ids)."""
     ids: list[str] = []

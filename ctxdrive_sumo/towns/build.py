@@ -10,12 +10,12 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from ctxdrive_sumo import scenario
 from ctxdrive_sumo.towns import egoroutes, obstacles, sumo_tools, traffic
 from ctxdrive_sumo.towns.config import TownConfig
 from ctxdrive_sumo.towns.roadgraph import RoadGraph
 
 PARTS = ("net", "obstacles", "traffic", "routes", "cfg")
-STEP_LENGTH_S = 0.05
 TIME_TO_TELEPORT_S = 240
 
 
@@ -70,25 +70,6 @@ def build_town(cfg: TownConfig, out_dir: Path, parts: tuple[str, ...] = PARTS,
 
 
 def sumocfg_text(town: str) -> str:
-    """A plain SUMO configuration for ``town`` (opens unchanged in sumo and sumo-gui)."""
-    return f"""<?xml version="1.0" encoding="UTF-8"?>
-<configuration>
-    <input>
-        <net-file value="{town}.net.xml"/>
-        <route-files value="{town}.vehicles.rou.xml,{town}.persons.rou.xml"/>
-        <additional-files value="{town}.obstacles.add.xml"/>
-    </input>
-    <time>
-        <begin value="0"/>
-        <step-length value="{STEP_LENGTH_S}"/>
-    </time>
-    <processing>
-        <time-to-teleport value="{TIME_TO_TELEPORT_S}"/>
-        <collision.action value="warn"/>
-        <collision.check-junctions value="true"/>
-    </processing>
-    <random_number>
-        <seed value="0"/>
-    </random_number>
-</configuration>
-"""
+    """The plain SUMO configuration of ``town`` (opens unchanged in sumo and sumo-gui)."""
+    return scenario.sumocfg_text(f"{town}.net.xml", (f"{town}.vehicles.rou.xml", f"{town}.persons.rou.xml"),
+                                 (f"{town}.obstacles.add.xml",), TIME_TO_TELEPORT_S)
