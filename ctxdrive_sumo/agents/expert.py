@@ -59,6 +59,8 @@ class ExpertConfig:
     yield_window_s: float = 1.5  # a priority foe arriving within (ego clear time + this) is waited for
     deadlock_after_s: float = 20.0  # stop yielding to SUMO foes after waiting this long
     lane_change_gap_s: float = 3.0  # a car closing in on the target lane within this time is waited for
+    pedestrian_caution_m: float = 2.0  # pedestrians this close to the corridor (beyond its edge) slow the ego
+    pedestrian_caution_mps: float = 2.5  # ... to this speed where they are
     stop_sign_wait_s: float = 1.0  # standstill at a stop sign before proceeding
     preview_s: float = 0.5  # speed limits are met where the ego will be this much later
     hazard_period_ticks: int = 2  # forecast actors every this many ticks (10 Hz), reuse in between
@@ -272,9 +274,10 @@ class ExpertAgent(Agent):
 
     def _lane_change_speed(self, snap: WorldSnapshot, s_ego: float, s_front: float, v: float):
         """Wait before a planned lane change while a vehicle is beside the ego in the target lane,
-        or closes in on it from behind there within ``lane_change_gap_s``."""
-        j = next((j for j, (s0, s1, _) in enumerate(self._changes) if s_ego < 0.5 * (s0 + s1)), None)
-        key = ("lane_change", j)
+        or closes in on it from behind there within ``lane_change_gap_s``; once begun, a change
+        is driven through (stopping half-way would block both lanes)."""
+        j = next((j for j, (s0, _, _) in enumerate(self._changes) if s_front < s0 - 0.5), None)
+        key = ("lane_change", j)  # a change already begun is finished, never halted half-way
         if j is None or key in self._given_up or self._changes[j][0] - s_front > 40.0:
             return math.inf, None
         s0, s1, lane = self._changes[j]
@@ -326,7 +329,7 @@ class ExpertAgent(Agent):
         along_extent = np.abs(np.cos(rel)) * half_len + np.abs(np.sin(rel)) * half_wid
         inside = (dist < 0.5 * ego.width + lateral_extent + cfg.lateral_margin_m) & (s > s_front - 0.5) & \
             (s < poly_s[-1] - 1e-6)
-        limit = math.inf
+        limit = self._pedestrian_caution(actors.kind[idx], s, dist, s_front, 0.5 * ego.width)
         for a, row in enumerate(inside):
             if not row.any():
                 continue
@@ -344,6 +347,21 @@ class ExpertAgent(Agent):
             if t_arrive > times[k] - 1.5:
                 limit = min(limit, self._stop_speed(gap))
         return limit
+
+    def _pedestrian_caution(self, kind: np.ndarray, s: np.ndarray, dist: np.ndarray, s_front: float,
+                            half_width_m: float) -> float:
+        """Slow to ``pedestrian_caution_mps`` where a pedestrian is (or is forecast) near the corridor
+        ahead: pedestrians change their mind faster than a car can stop."""
+        cfg = self.config
+        ped = kind == ActorKind.PEDESTRIAN
+        if not ped.any():
+            return math.inf
+        near = (dist[ped] < half_width_m + cfg.pedestrian_caution_m) & (s[ped] > s_front - 1.0)
+        if not near.any():
+            return math.inf
+        d = float(np.min(s[ped][near])) - s_front
+        b = cfg.comfort_decel_mps2
+        return math.sqrt(cfg.pedestrian_caution_mps ** 2 + 2 * b * max(0.0, d - self._v_now * cfg.preview_s))
 
     def _longitudinal(self, target: float, v: float, steer: float) -> Control:
         cfg, spec = self.config, self.config.spec
