@@ -330,3 +330,12 @@ def test_key_points_are_spaced_like_leaderboard_routes():
             pts = [(float(w.get("x")), float(w.get("y"))) for w in r.findall("waypoint")]
             gaps = [math.dist(a, b) for a, b in zip(pts, pts[1:])]
             assert max(gaps) <= 120.0, (path.name, r.get("id"), max(gaps))
+
+
+@pytest.mark.skipif(__import__("shutil").which("xvfb-run") is None, reason="needs xvfb-run for sumo-gui")
+def test_every_cfg_opens_in_sumo_gui():
+    """sumo-gui opens each sumocfg unchanged (on a virtual display) and runs its first 2 s."""
+    for cfg in CFGS:
+        proc = subprocess.run(["xvfb-run", "-a", _sumo_bin("sumo-gui"), "-c", str(cfg), "--start", "--quit-on-end", "--end", "2"],
+                              capture_output=True, text=True, timeout=120)
+        assert proc.returncode == 0, (cfg.name, proc.stderr[-500:])
