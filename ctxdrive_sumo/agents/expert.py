@@ -290,11 +290,13 @@ class ExpertAgent(Agent):
         if hi - lo < 2:
             return math.inf, None
         s_a, _ = _segment_project(actors.xy[idx], self._xy[lo:hi], self._s[lo:hi])
+        i0, i1 = np.searchsorted(self._s, [s0, s1])
+        v_change = min(v, float(np.min(self._v_limit[i0:max(i1, i0 + 1)])))  # it may slow down while changing
         for i, sa in zip(idx, s_a):
             half = 0.5 * (ego.length + actors.length[i]) + cfg.gap_m
             ahead, v_a = sa - s_ego, float(actors.speed[i])
             beside = -half < ahead < half + max(0.0, v - v_a) * cfg.lane_change_gap_s
-            closing = ahead <= -half and (v_a - v) * cfg.lane_change_gap_s > -ahead - half
+            closing = ahead <= -half and (v_a - v_change) * cfg.lane_change_gap_s > -ahead - half
             if beside or closing:
                 return self._stop_speed(s0 - s_front), key
         return math.inf, None
