@@ -12,7 +12,6 @@ One tick (DESIGN.md):
 
 from __future__ import annotations
 
-import dataclasses
 import time
 from dataclasses import dataclass, field
 from typing import Callable, Sequence
@@ -83,71 +82,92 @@ def _call(callbacks: Sequence[Callback], name: str, *args) -> None:
         getattr(cb, name)(*args)
 
 
+@dataclass
+class _Progress:
+    """What the tick loop has reached; still readable after it raised."""
+
+    snap: WorldSnapshot | None = None
+    tick: int = 0
+    agent_s: float = 0.0
+
+
+class _AgentCrashed(Exception):
+    """The agent raised in set_route or run_step (or returned something that is not a Control)."""
+
+
+def _drive(session: SumoSession, route: RouteStart, agent, monitor, sensor_suite, callbacks: Sequence[Callback],
+           config: EpisodeConfig, world: WorldMap, progress: _Progress) -> None:
+    """The tick loop, recording how far it got in ``progress``."""
+    privileged = bool(getattr(agent, "privileged", False))
+    dt = session.scenario.step_length_s
+    planner = TargetPointPlanner(route.plan.sparse, config.target_planner)
+    contact = ContactModel(world, route.plan, dt)
+    max_ticks = int(round((route.timeout_s + 60.0) / dt))  # hard stop should a monitor never end it
+    if config.max_ticks is not None:
+        max_ticks = min(max_ticks, config.max_ticks)
+    session.start()
+    session.step()  # let SUMO insert the initial background population
+    ego = session.spawn_ego(route.plan)
+    session.step()  # the ego is inserted by this step
+    try:
+        if hasattr(agent, "set_route"):
+            agent.set_route(agent_route(route.plan, world, privileged))
+    except Exception as exc:
+        raise _AgentCrashed(f"{type(exc).__name__} in set_route: {exc}") from exc
+    control, tick, wall0 = Control(), 0, time.perf_counter()
+    while True:
+        snap = progress.snap = session.snapshot(tick, ego, control)
+        sensors = sensor_suite.render(snap) if sensor_suite is not None else {}
+        obs = build_observation(snap, planner, world, sensors, privileged)
+        t0 = time.perf_counter()
+        try:
+            control = agent.run_step(obs)
+        except Exception as exc:
+            raise _AgentCrashed(f"{type(exc).__name__}: {exc}") from exc
+        finally:
+            progress.agent_s += time.perf_counter() - t0
+        if not isinstance(control, Control):
+            raise _AgentCrashed(f"run_step returned {type(control).__name__}, not Control")
+        verdict = monitor.update(snap)
+        if callbacks:
+            _call(callbacks, "on_step", StepInfo(route, snap, obs, control, verdict.events,
+                                                 verdict.route_completion_pct, time.perf_counter() - wall0))
+        if verdict.done or tick >= max_ticks:
+            return
+        ego = contact.resolve(snap, step_bicycle(ego, control, config.ego, dt))
+        session.apply_ego(ego)
+        session.step()
+        tick = progress.tick = tick + 1
+
+
 def run_episode(scenario: Scenario, world: WorldMap, route: RouteStart, agent, monitor, sensor_suite,
                 callbacks: Sequence[Callback], config: EpisodeConfig, seed: int) -> RouteOutcome:
     """Drive one route to its end; returns the monitor's record and timing.
 
-    An exception from ``agent.run_step`` ends the route as "Failed - Agent crashed"; a
-    SUMO failure as "Failed - Simulation crashed".  KeyboardInterrupt propagates (the
-    route is then not recorded, so ``--resume`` runs it again).
+    An exception from the agent ends the route as "Failed - Agent crashed"; a SUMO
+    failure as "Failed - Simulation crashed"; either way the route is scored as reached.
+    KeyboardInterrupt propagates (the route is then not recorded, so ``--resume`` runs it again).
     """
-    privileged = bool(getattr(agent, "privileged", False))
-    dt = scenario.step_length_s
     session = SumoSession(scenario, SessionConfig(seed=seed, gui=config.gui,
                                                   context_radius_m=config.context_radius_m), config.ego)
-    planner = TargetPointPlanner(route.plan.sparse, config.target_planner)
-    contact = ContactModel(world, route.plan, dt)
+    progress = _Progress()
+    status, error = None, ""
     wall0 = time.perf_counter()
-    agent_time, tick, status, snap, error = 0.0, 0, None, None, ""
-    max_ticks = int(round((route.timeout_s + 60.0) / dt))  # hard stop should a monitor never end it
-    if config.max_ticks is not None:
-        max_ticks = min(max_ticks, config.max_ticks)
     try:
-        session.start()
-        session.step()  # let SUMO insert the initial background population
-        ego = session.spawn_ego(route.plan)
-        session.step()  # the ego is inserted by this step
-        if hasattr(agent, "set_route"):
-            agent.set_route(agent_route(route.plan, world, privileged))
-        control = Control()
-        while True:
-            snap = session.snapshot(tick, ego, control)
-            sensors = sensor_suite.render(snap) if sensor_suite is not None else {}
-            obs = build_observation(snap, planner, world, sensors, privileged)
-            t0 = time.perf_counter()
-            try:
-                control = agent.run_step(obs)
-                if not isinstance(control, Control):
-                    raise TypeError(f"run_step returned {type(control).__name__}, not Control")
-            except Exception as exc:  # the agent's fault: the route is scored as reached
-                status, error = STATUS_AGENT_CRASHED, f"{type(exc).__name__}: {exc}"
-                break
-            finally:
-                agent_time += time.perf_counter() - t0
-            verdict = monitor.update(snap)
-            if callbacks:
-                _call(callbacks, "on_step", StepInfo(route, snap, obs, control, verdict.events,
-                                                     verdict.route_completion_pct, time.perf_counter() - wall0))
-            if verdict.done or tick >= max_ticks:
-                break
-            ego = contact.resolve(snap, step_bicycle(ego, control, config.ego, dt))
-            session.apply_ego(ego)
-            session.step()
-            tick += 1
+        _drive(session, route, agent, monitor, sensor_suite, callbacks, config, world, progress)
+    except _AgentCrashed as exc:
+        status, error = STATUS_AGENT_CRASHED, str(exc)
     except SimulationError as exc:
         status, error = STATUS_SIM_CRASHED, str(exc)
-    except KeyboardInterrupt:
-        raise
     except Exception as exc:  # libsumo raises its own TraCIException types
-        if type(exc).__module__.split(".")[0] in ("libsumo", "traci"):
-            status, error = STATUS_SIM_CRASHED, f"{type(exc).__name__}: {exc}"
-        else:
+        if type(exc).__module__.split(".")[0] not in ("libsumo", "traci"):
             raise
+        status, error = STATUS_SIM_CRASHED, f"{type(exc).__name__}: {exc}"
     finally:
         session.close()
-    record = monitor.finish(snap, status_override=status)
-    return RouteOutcome(record=record, ticks=tick, wall_time_s=time.perf_counter() - wall0,
-                        agent_time_s=agent_time, error=error)
+    record = monitor.finish(progress.snap, status_override=status)
+    return RouteOutcome(record=record, ticks=progress.tick, wall_time_s=time.perf_counter() - wall0,
+                        agent_time_s=progress.agent_s, error=error)
 
 
 def run_routes(run: RunInfo, scenario: Scenario, world: WorldMap, plans: Sequence[RoutePlan], agent,
@@ -180,9 +200,3 @@ def run_routes(run: RunInfo, scenario: Scenario, world: WorldMap, plans: Sequenc
             _call(callbacks, "on_route_end", route, record)
     _call(callbacks, "on_run_end", run, records)
     return records
-
-
-def replace_fields(record, **fields):
-    """``dataclasses.replace`` that ignores fields the record does not have."""
-    names = {f.name for f in dataclasses.fields(record)}
-    return dataclasses.replace(record, **{k: v for k, v in fields.items() if k in names})

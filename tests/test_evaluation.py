@@ -43,6 +43,16 @@ class RedLightRunner(ExpertAgent):
         return float("inf")
 
 
+class RejectsFirstRoute(ExpertAgent):
+    """Raises in set_route on its first route only."""
+    seen = 0
+    def set_route(self, route):
+        RejectsFirstRoute.seen += 1
+        if RejectsFirstRoute.seen == 1:
+            raise ValueError("no map for this town")
+        super().set_route(route)
+
+
 class CrashesLater(ExpertAgent):
     """Drives well, then raises on tick 200 of its first route only."""
     routes = 0
@@ -129,6 +139,14 @@ def test_agent_crash_ends_only_that_route(agents, cross_net, tmp_path):
     rows = evaluate(cfg, tmp_path / "run", "--agent", f"{agents}:CrashesLater")
     assert [r["status"] for r in rows] == ["Failed - Agent crashed", "Completed"]
     assert 0 < rows[0]["route_completion"] < 100 and rows[0]["driving_score"] == rows[0]["route_completion"]
+
+
+def test_agent_raising_in_set_route_fails_only_that_route(agents, cross_net, tmp_path):
+    routes = {"a": [(-120, -4.8, 0), (120, -4.8, 0)], "b": [(-120, -1.6, 0), (120, -1.6, 0)]}
+    cfg = nets.write_scenario(tmp_path, "setroute", cross_net, routes)
+    rows = evaluate(cfg, tmp_path / "run", "--agent", f"{agents}:RejectsFirstRoute")
+    assert [r["status"] for r in rows] == ["Failed - Agent crashed", "Completed"]
+    assert rows[0]["route_completion"] == 0.0
 
 
 TRAFFIC = """<vType id="car" vClass="passenger" sigma="0.5"/>
