@@ -11,6 +11,7 @@ Bad input is reported as one line on stderr with exit code 2.
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from dataclasses import dataclass
 from datetime import datetime, timezone
@@ -126,6 +127,8 @@ def run(opts: EvalOptions) -> int:
     from ctxdrive_sumo.scenario import load_scenario
     from ctxdrive_sumo.world.map import load_world
 
+    if opts.gui and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+        raise UserError("--gui needs a display: set DISPLAY, or run under xvfb-run")
     scenario = load_scenario(opts.scenario, opts.routes)
     specs = select_routes(scenario.read_routes(), opts.route_ids, scenario.routes_path)
     world = load_world(scenario.net_path, scenario.additional_files)
