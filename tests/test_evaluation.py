@@ -214,3 +214,13 @@ def test_gui_run_through_traci_gives_the_same_result(tmp_path):
     subprocess.run(cmd, check=True, timeout=300, capture_output=True, env={**os.environ, "PYTHONPATH": str(REPO)})
     plain = evaluate(TOWN05_SHORT, tmp_path / "plain", "--route-ids", "1")
     assert comparable(read_routes_csv(tmp_path / "gui" / "routes.csv")) == comparable(plain)
+
+
+def test_simulation_crash_ends_only_that_route(cross_net, tmp_path):
+    """A libsumo error (here: a vehicle SUMO cannot insert) is recorded per route; the run goes on."""
+    bad = """<vType id="car" vClass="passenger"/>
+<vehicle id="bad" type="car" depart="2" departLane="0"><route edges="WC CE"/></vehicle>"""  # lane 0 is a sidewalk
+    cfg = nets.write_scenario(tmp_path, "simcrash", cross_net, ROUTES, bad)
+    rows = evaluate(cfg, tmp_path / "run")
+    assert [r["status"] for r in rows] == ["Failed - Simulation crashed"] * 2
+    assert all(0 < r["route_completion"] < 100 for r in rows)  # scored as reached
