@@ -48,8 +48,10 @@ def load_agent_class(spec: str) -> type:
         try:
             module = importlib.import_module(where)
         except ImportError as exc:
-            hint = " (install the policy extra: pip install -e '.[policy]')" if spec == "policy" else ""
-            raise AgentError(f"agent {spec!r}: cannot import module {where!r}: {exc}{hint}") from None
+            if spec == "policy" and getattr(exc, "name", "") in ("policy", "policy.agent"):
+                raise AgentError("agent 'policy': the paper's network (policy/) is not built yet; "
+                                 "use --agent expert or a plug-in") from None
+            raise AgentError(f"agent {spec!r}: cannot import module {where!r}: {exc}") from None
     cls = getattr(module, cls_name, None)
     if not isinstance(cls, type):
         raise AgentError(f"agent {spec!r}: {where} has no class {cls_name!r}")
