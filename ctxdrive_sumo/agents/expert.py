@@ -106,7 +106,6 @@ class ExpertAgent(Agent):
         self._route = route
         self._xy = plan.xyz[:, :2].copy()
         self._s = plan.s_m
-        self._index = 0
         self._tracker = PathTracker(self._xy, self._s, cfg.spec, cfg.pursuit)
         speed = np.array([min(cfg.cruise_speed_mps, world.lanes[lid].speed_mps) for lid in plan.lane_ids])
         internal = np.array([world.lanes[lid].is_internal for lid in plan.lane_ids])
@@ -155,7 +154,6 @@ class ExpertAgent(Agent):
         cfg = self.config
         ego = snap.ego
         s_ego = self._tracker.locate(ego.xy)
-        self._index = self._tracker.index
         v = max(0.0, ego.speed_mps)
         self._v_now = v
         s_front = s_ego + 0.5 * ego.length
@@ -179,7 +177,7 @@ class ExpertAgent(Agent):
         """Fastest speed now from which every limit ahead can be met at comfortable braking."""
         b = self.config.comfort_decel_mps2
         reach = v * v / (2 * b) + 10.0
-        i0 = self._index
+        i0 = self._tracker.index
         i1 = int(np.searchsorted(self._s, s_ego + reach))
         ahead = slice(i0, max(i0 + 1, i1))
         d = np.maximum(self._s[ahead] - s_ego - v * self.config.preview_s, 0.0)
@@ -307,7 +305,7 @@ class ExpertAgent(Agent):
         if len(actors) == 0:
             return math.inf
         reach = max(25.0, v * cfg.hazard_horizon_s + v * v / (2 * cfg.comfort_decel_mps2) + 10.0)
-        i0 = max(0, self._index)
+        i0 = self._tracker.index
         i1 = min(len(self._s), int(np.searchsorted(self._s, s_ego + reach)) + 1)
         if i1 - i0 < 2:
             return math.inf

@@ -33,7 +33,3 @@ class Control:
             v = float(v)
             return 0.0 if math.isnan(v) else min(1.0, max(lo, v))
         return cls(clip(steer, -1.0), clip(throttle, 0.0), clip(brake, 0.0), bool(reverse))
-
-    @classmethod
-    def full_brake(cls) -> "Control":
-        return cls(0.0, 0.0, 1.0)

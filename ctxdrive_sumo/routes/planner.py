@@ -56,15 +56,15 @@ class _Piece:
 
 
 # -- geometry helpers ---------------------------------------------------------------------
-@lru_cache(maxsize=8192)
-def _cum2d(shape_key: bytes, n: int) -> np.ndarray:
-    shape = np.frombuffer(shape_key, dtype=np.float64).reshape(n, 3)
-    return np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(shape[:, :2], axis=0).T))])
+@lru_cache(maxsize=4)
+def _lane_cums(world: WorldMap) -> dict[str, np.ndarray]:
+    """lane id -> cumulative 2-D arc length of its centre line (computed once per map)."""
+    return {lid: np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(lane.shape[:, :2], axis=0).T))])
+            for lid, lane in world.lanes.items()}
 
 
 def _lane_cum(world: WorldMap, lane_id: str) -> np.ndarray:
-    shape = world.lanes[lane_id].shape
-    return _cum2d(shape.tobytes(), len(shape))
+    return _lane_cums(world)[lane_id]
 
 
 def _lane_len(world: WorldMap, lane_id: str) -> float:

@@ -21,11 +21,11 @@ import sumo
 
 from ctxdrive_sumo.control import Control
 from ctxdrive_sumo.errors import SimulationError
-from ctxdrive_sumo.frames import centre_to_front, sumo_angle_to_yaw, yaw_to_sumo_angle
+from ctxdrive_sumo.frames import centre_to_front, front_to_centre, sumo_angle_to_yaw, yaw_to_sumo_angle
 from ctxdrive_sumo.routes.plan import RoutePlan
 from ctxdrive_sumo.scenario import Scenario
 from ctxdrive_sumo.sim.dynamics import EgoDynamicsState, EgoVehicleSpec
-from ctxdrive_sumo.sim.snapshot import Actors, ActorKind, EgoState, WorldSnapshot
+from ctxdrive_sumo.sim.snapshot import Actors, ActorKind, EgoState, WorldSnapshot, frozen_array
 
 EGO_ID = "ego"
 EGO_TYPE = "ctxdrive_ego"
@@ -82,7 +82,6 @@ class SumoSession:
         self.ego_spec = ego_spec
         self._api = None
         self._type_cache: dict[str, tuple[float, float, float, int]] = {}
-        self._tls_ids: tuple[str, ...] = ()
 
     # -- life cycle ---------------------------------------------------------------------
     def __enter__(self) -> "SumoSession":
@@ -109,8 +108,7 @@ class SumoSession:
         self._api = api
         C = api.constants if hasattr(api, "constants") else api
         self._C = C
-        self._tls_ids = tuple(api.trafficlight.getIDList())
-        for tls in self._tls_ids:
+        for tls in api.trafficlight.getIDList():
             api.trafficlight.subscribe(tls, [C.TL_RED_YELLOW_GREEN_STATE])
 
     def close(self) -> None:
@@ -229,19 +227,14 @@ class SumoSession:
             return Actors.empty()
         rows.sort(key=lambda r: r[0])  # deterministic order
         cols = list(zip(*rows))
-        kind = _frozen_array(cols[2], np.int8)
-        yaw = _frozen_array(sumo_angle_to_yaw(np.array(cols[6], dtype=np.float64)), np.float64)
-        length = _frozen_array(cols[8], np.float64)
-        half = np.where(kind != int(ActorKind.PEDESTRIAN), 0.5 * length, 0.0)  # persons: position = centre
-        xy = np.stack([np.array(cols[3]) - np.cos(yaw) * half, np.array(cols[4]) - np.sin(yaw) * half], axis=-1)
-        return Actors(ids=cols[0], type_ids=cols[1], kind=kind, xy=_frozen_array(xy, np.float64),
-                      z=_frozen_array(cols[5], np.float64), yaw=yaw, speed=_frozen_array(cols[7], np.float64),
-                      length=length, width=_frozen_array(cols[9], np.float64),
-                      height=_frozen_array(cols[10], np.float64), lane_ids=cols[11],
-                      lane_pos=_frozen_array(cols[12], np.float64), signals=_frozen_array(cols[13], np.int32))
-
-
-def _frozen_array(values, dtype) -> np.ndarray:
-    arr = np.asarray(values, dtype=dtype)
-    arr.setflags(write=False)
-    return arr
+        kind = frozen_array(cols[2], np.int8)
+        yaw = frozen_array(sumo_angle_to_yaw(np.array(cols[6], dtype=np.float64)), np.float64)
+        length = frozen_array(cols[8], np.float64)
+        front = np.stack([cols[3], cols[4]], axis=-1)
+        reach = np.where(kind != int(ActorKind.PEDESTRIAN), length, 0.0)  # persons: the position is the centre
+        xy = front_to_centre(front, yaw, reach)
+        return Actors(ids=cols[0], type_ids=cols[1], kind=kind, xy=frozen_array(xy, np.float64),
+                      z=frozen_array(cols[5], np.float64), yaw=yaw, speed=frozen_array(cols[7], np.float64),
+                      length=length, width=frozen_array(cols[9], np.float64),
+                      height=frozen_array(cols[10], np.float64), lane_ids=cols[11],
+                      lane_pos=frozen_array(cols[12], np.float64), signals=frozen_array(cols[13], np.int32))

@@ -25,12 +25,9 @@ class ActorKind(IntEnum):
     BICYCLE = 3
     PEDESTRIAN = 4
 
-    @property
-    def is_vehicle(self) -> bool:
-        return self != ActorKind.PEDESTRIAN
 
-
-def _frozen(a, dtype) -> np.ndarray:
+def frozen_array(a, dtype) -> np.ndarray:
+    """A read-only copy of ``a`` as ``dtype``: snapshot arrays are never mutated downstream."""
     arr = np.array(a, dtype=dtype)
     arr.setflags(write=False)
     return arr
@@ -73,9 +70,9 @@ class Actors:
 
     @classmethod
     def empty(cls) -> "Actors":
-        z = _frozen([], np.float64)
-        return cls((), (), _frozen([], np.int8), _frozen(np.zeros((0, 2)), np.float64), z, z, z, z, z, z, (), z,
-                   _frozen([], np.int32))
+        z = frozen_array([], np.float64)
+        return cls((), (), frozen_array([], np.int8), frozen_array(np.zeros((0, 2)), np.float64), z, z, z, z, z, z, (), z,
+                   frozen_array([], np.int32))
 
     @classmethod
     def from_rows(cls, rows: list[tuple]) -> "Actors":
@@ -86,27 +83,17 @@ class Actors:
         return cls(
             ids=tuple(cols[0]),
             type_ids=tuple(cols[1]),
-            kind=_frozen(cols[2], np.int8),
-            xy=_frozen(np.stack([cols[3], cols[4]], axis=-1), np.float64),
-            z=_frozen(cols[5], np.float64),
-            yaw=_frozen(cols[6], np.float64),
-            speed=_frozen(cols[7], np.float64),
-            length=_frozen(cols[8], np.float64),
-            width=_frozen(cols[9], np.float64),
-            height=_frozen(cols[10], np.float64),
+            kind=frozen_array(cols[2], np.int8),
+            xy=frozen_array(np.stack([cols[3], cols[4]], axis=-1), np.float64),
+            z=frozen_array(cols[5], np.float64),
+            yaw=frozen_array(cols[6], np.float64),
+            speed=frozen_array(cols[7], np.float64),
+            length=frozen_array(cols[8], np.float64),
+            width=frozen_array(cols[9], np.float64),
+            height=frozen_array(cols[10], np.float64),
             lane_ids=tuple(cols[11]),
-            lane_pos=_frozen(cols[12], np.float64),
-            signals=_frozen(cols[13], np.int32),
-        )
-
-    def select(self, mask: np.ndarray) -> "Actors":
-        """The actors where ``mask`` (N,) bool is true."""
-        idx = np.flatnonzero(mask)
-        take = lambda t: tuple(t[i] for i in idx)  # noqa: E731
-        return Actors(
-            take(self.ids), take(self.type_ids), self.kind[idx], self.xy[idx], self.z[idx], self.yaw[idx],
-            self.speed[idx], self.length[idx], self.width[idx], self.height[idx], take(self.lane_ids),
-            self.lane_pos[idx], self.signals[idx],
+            lane_pos=frozen_array(cols[12], np.float64),
+            signals=frozen_array(cols[13], np.int32),
         )
 
     @property
