@@ -16,8 +16,7 @@ Pedestrians do not stop it (CARLA walkers are light and are pushed aside).
 from __future__ import annotations
 
 import dataclasses
-
-import numpy as np
+from typing import NamedTuple
 
 from ctxdrive_sumo.monitor.config import protocol_config
 from ctxdrive_sumo.monitor.criteria.base import RouteContext
@@ -26,6 +25,17 @@ from ctxdrive_sumo.routes.plan import RoutePlan
 from ctxdrive_sumo.sim.dynamics import EgoDynamicsState
 from ctxdrive_sumo.sim.snapshot import ActorKind, WorldSnapshot
 from ctxdrive_sumo.world.map import WorldMap
+
+
+class _Pose(NamedTuple):
+    """The ego box at a trial pose: the fields the contact kernels read from an EgoState."""
+
+    xy: tuple[float, float]
+    z: float
+    yaw: float
+    length: float
+    width: float
+    height: float
 
 
 class ContactModel:
@@ -39,7 +49,8 @@ class ContactModel:
 
     def _solids(self, snap: WorldSnapshot, x: float, y: float, yaw: float) -> dict[tuple[str, object], tuple]:
         """What the ego box at (x, y, yaw) overlaps: key -> centre (x, y) of the thing."""
-        ego = dataclasses.replace(snap.ego, xy=np.array([x, y]), yaw=yaw)
+        e = snap.ego
+        ego = _Pose((x, y), e.z, yaw, e.length, e.width, e.height)
         hits = {("layout", i): tuple(self._centres[i]) for i in self._obstacles.contacts(ego)}
         actors = snap.actors
         for i in actor_contacts(ego, actors):

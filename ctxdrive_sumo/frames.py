@@ -20,6 +20,8 @@ import numpy as np
 
 def sumo_angle_to_yaw(angle_deg: float | np.ndarray) -> float | np.ndarray:
     """SUMO angle (degrees clockwise from north) -> yaw (radians CCW from east), in (-pi, pi]."""
+    if isinstance(angle_deg, (float, int)):
+        return wrap_angle(math.radians(90.0 - angle_deg))
     return wrap_angle(np.deg2rad(90.0 - np.asarray(angle_deg, dtype=np.float64)))
 
 
@@ -30,6 +32,9 @@ def yaw_to_sumo_angle(yaw_rad: float) -> float:
 
 def wrap_angle(angle_rad):
     """Wrap an angle (scalar or array, radians) into (-pi, pi]."""
+    if isinstance(angle_rad, (float, int)):  # the per-actor hot path: plain math, no array round trip
+        wrapped = (angle_rad + math.pi) % (2.0 * math.pi) - math.pi
+        return math.pi if wrapped == -math.pi else wrapped
     wrapped = np.mod(np.asarray(angle_rad, dtype=np.float64) + np.pi, 2.0 * np.pi) - np.pi
     wrapped = np.where(wrapped == -np.pi, np.pi, wrapped)
     return float(wrapped) if wrapped.ndim == 0 else wrapped

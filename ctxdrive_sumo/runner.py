@@ -12,6 +12,7 @@ One tick (DESIGN.md):
 
 from __future__ import annotations
 
+import math
 import time
 from dataclasses import dataclass, field
 from typing import Callable, Sequence
@@ -22,7 +23,6 @@ from ctxdrive_sumo.agents.api import AgentRoute, Observation, yaw_to_compass
 from ctxdrive_sumo.contact import ContactModel
 from ctxdrive_sumo.control import Control
 from ctxdrive_sumo.errors import SimulationError
-from ctxdrive_sumo.frames import world_to_ego
 from ctxdrive_sumo.hooks import Callback, RouteStart, RunInfo, StepInfo
 from ctxdrive_sumo.routes.gps import world_point_to_gps
 from ctxdrive_sumo.routes.plan import RoutePlan
@@ -68,13 +68,15 @@ def agent_route(plan: RoutePlan, world: WorldMap, privileged: bool) -> AgentRout
 def build_observation(snap: WorldSnapshot, planner: TargetPointPlanner, world: WorldMap,
                       sensors: dict, privileged: bool) -> Observation:
     ego = snap.ego
-    target, command = planner.update(ego.xy)
+    x, y = float(ego.xy[0]), float(ego.xy[1])
+    target, command = planner.update((x, y))
+    c, s = math.cos(ego.yaw), math.sin(ego.yaw)
+    dx, dy = float(target[0]) - x, float(target[1]) - y
     return Observation(
         tick=snap.tick, time_s=snap.time_s, speed_mps=ego.speed_mps,
-        gps=np.array(world_point_to_gps(world, float(ego.xy[0]), float(ego.xy[1]), ego.z)),
-        compass_rad=yaw_to_compass(ego.yaw),
-        target_point=world_to_ego(target[:2], ego.xy, ego.yaw), target_point_world=np.asarray(target),
-        command=command, sensors=sensors, privileged=snap if privileged else None)
+        gps=np.array(world_point_to_gps(world, x, y, ego.z)), compass_rad=yaw_to_compass(ego.yaw),
+        target_point=np.array((dx * c + dy * s, -dx * s + dy * c)),  # frames.world_to_ego, for one point
+        target_point_world=target, command=command, sensors=sensors, privileged=snap if privileged else None)
 
 
 def _call(callbacks: Sequence[Callback], name: str, *args) -> None:

@@ -24,6 +24,7 @@ All positions: world frame (SUMO network, metres); arc lengths ``s`` along the d
 
 from __future__ import annotations
 
+import bisect
 import math
 from dataclasses import dataclass, field
 
@@ -112,6 +113,8 @@ class ExpertAgent(Agent):
         speed = np.where(internal, np.minimum(speed, cfg.junction_speed_mps), speed)
         curvature = self._curvature(plan.yaw, plan.s_m)
         self._v_limit = np.minimum(speed, np.sqrt(cfg.max_lat_accel_mps2 / np.maximum(curvature, 1e-4)))
+        self._v_limit2 = self._v_limit ** 2
+        self._s_list = self._s.tolist()
         # junction entries: (s of the stop line, link, index into plan.links)
         self._entries = [(float(plan.s_m[i]), link) for i, link in zip(plan.link_start_index, plan.links)]
         self._exits = [float(plan.s_m[min(len(plan.s_m) - 1, i + self._link_len(plan, k))])
@@ -176,12 +179,14 @@ class ExpertAgent(Agent):
     def _profile_speed(self, s_ego: float, v: float) -> float:
         """Fastest speed now from which every limit ahead can be met at comfortable braking."""
         b = self.config.comfort_decel_mps2
-        reach = v * v / (2 * b) + 10.0
         i0 = self._tracker.index
-        i1 = int(np.searchsorted(self._s, s_ego + reach))
-        ahead = slice(i0, max(i0 + 1, i1))
-        d = np.maximum(self._s[ahead] - s_ego - v * self.config.preview_s, 0.0)
-        return float(np.min(np.sqrt(self._v_limit[ahead] ** 2 + 2 * b * d)))
+        i1 = max(i0 + 1, bisect.bisect_left(self._s_list, s_ego + v * v / (2 * b) + 10.0))
+        d = self._s[i0:i1] - s_ego
+        d -= v * self.config.preview_s
+        np.maximum(d, 0.0, out=d)
+        d *= 2 * b
+        d += self._v_limit2[i0:i1]
+        return math.sqrt(float(d.min()))
 
     def _stop_speed(self, distance_m: float) -> float:
         """Speed now from which the front stops within ``distance_m`` at comfortable braking,
@@ -367,7 +372,7 @@ class ExpertAgent(Agent):
         cfg, spec = self.config, self.config.spec
         if target < 0.05 and v < 0.5:
             return Control.clipped(steer=steer, throttle=0.0, brake=1.0)
-        accel = float(np.clip((target - v) / cfg.preview_s, -spec.max_brake_mps2, cfg.accel_mps2))
+        accel = min(max((target - v) / cfg.preview_s, -spec.max_brake_mps2), cfg.accel_mps2)
         resist = spec.rolling_mps2 + spec.drag_per_m * v * v if v > 0 else 0.0
         if accel >= -resist:
             return Control.clipped(steer=steer, throttle=(accel + resist) / spec.max_accel_mps2, brake=0.0)

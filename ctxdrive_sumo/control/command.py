@@ -21,6 +21,10 @@ class Control:
     reverse: bool = False
 
     def __post_init__(self):
+        s, t, b = self.steer, self.throttle, self.brake
+        if type(s) is float and type(t) is float and type(b) is float and -1.0 <= s <= 1.0 and 0.0 <= t <= 1.0 \
+                and 0.0 <= b <= 1.0:
+            return  # the common case, checked once per tick: plain floats in range (NaN fails the range)
         for name, lo in (("steer", -1.0), ("throttle", 0.0), ("brake", 0.0)):
             value = getattr(self, name)
             if not (isinstance(value, (int, float)) and math.isfinite(value) and lo <= value <= 1.0):

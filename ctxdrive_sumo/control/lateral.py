@@ -7,6 +7,7 @@ output is CARLA's steer (+1 = right).
 
 from __future__ import annotations
 
+import bisect
 import math
 from dataclasses import dataclass
 
@@ -29,7 +30,16 @@ class PursuitConfig:
 
 
 class PathTracker:
-    """A dense path (N >= 2 points) and the ego's progress along it (the search only moves forward)."""
+    """A dense path (N >= 2 points) and the ego's progress along it.
+
+    Called twice a tick on a path of a few thousand points, so the search is a local
+    descent from the last index in plain Python (the ego moves well under a point per
+    tick); only when that ends far from the path (the ego was pushed or cut a corner)
+    does it fall back to a vectorised search of a window around the last index.
+    """
+
+    #: beyond this distance from the path (m) the local descent is not trusted
+    LOCAL_SEARCH_M = 2.0
 
     def __init__(self, xy: np.ndarray, s_m: np.ndarray, spec: EgoVehicleSpec,
                  config: PursuitConfig = PursuitConfig()):
@@ -38,40 +48,55 @@ class PathTracker:
         d = np.diff(self.xy, axis=0)
         seg_yaw = np.unwrap(np.arctan2(d[:, 1], d[:, 0]))
         self.yaw = np.concatenate([seg_yaw, seg_yaw[-1:]])  # direction of the segment starting at each point
+        self._x, self._y = self.xy[:, 0].tolist(), self.xy[:, 1].tolist()
+        self._sl, self._yawl = self.s.tolist(), self.yaw.tolist()
         self.spec, self.config = spec, config
         self.index = 0
 
     @property
     def length_m(self) -> float:
-        return float(self.s[-1])
+        return self._sl[-1]
 
     def locate(self, xy) -> float:
-        """Arc length of the point ``xy`` (2,) on the path, searching a window ahead of the last index."""
-        lo = max(0, self.index - 5)
-        hi = min(len(self.xy), self.index + 60)
-        d2 = np.sum((self.xy[lo:hi] - xy) ** 2, axis=1)
-        j = lo + int(np.argmin(d2))
-        best, best_d = float(self.s[j]), math.inf
+        """Arc length of the point ``xy`` (2,) on the path, near the last index (which it updates)."""
+        s, self.index = self._nearest(float(xy[0]), float(xy[1]), self.index)
+        return s
+
+    def _nearest(self, px: float, py: float, start: int) -> tuple[float, int]:
+        """(arc length, index of the segment start) of the path point nearest (px, py), searched from ``start``."""
+        X, Y, n = self._x, self._y, len(self._x)
+        j = start
+        d = (X[j] - px) ** 2 + (Y[j] - py) ** 2
+        for step in (1, -1):  # descend forward, then backward
+            while 0 <= j + step < n:
+                dn = (X[j + step] - px) ** 2 + (Y[j + step] - py) ** 2
+                if dn >= d:
+                    break
+                j, d = j + step, dn
+        if d > self.LOCAL_SEARCH_M ** 2:
+            lo, hi = max(0, start - 5), min(n, start + 60)
+            j = lo + int(np.argmin(np.sum((self.xy[lo:hi] - (px, py)) ** 2, axis=1)))
+        best, best_d, seg = self._sl[j], math.inf, min(j, n - 2)
         for a in (j - 1, j):  # project onto the two segments around the closest point
-            if a < 0 or a + 1 >= len(self.xy):
+            if a < 0 or a + 1 >= n:
                 continue
-            p, q = self.xy[a], self.xy[a + 1]
-            dx, dy = q[0] - p[0], q[1] - p[1]
+            dx, dy = X[a + 1] - X[a], Y[a + 1] - Y[a]
             seg2 = dx * dx + dy * dy
-            t = 0.0 if seg2 <= 0 else min(1.0, max(0.0, ((xy[0] - p[0]) * dx + (xy[1] - p[1]) * dy) / seg2))
-            ex, ey = p[0] + t * dx - xy[0], p[1] + t * dy - xy[1]
+            t = 0.0 if seg2 <= 0 else min(1.0, max(0.0, ((px - X[a]) * dx + (py - Y[a]) * dy) / seg2))
+            ex, ey = X[a] + t * dx - px, Y[a] + t * dy - py
             if ex * ex + ey * ey < best_d:
-                best_d, best = ex * ex + ey * ey, float(self.s[a] + t * (self.s[a + 1] - self.s[a]))
-        self.index = int(np.searchsorted(self.s, best, side="right") - 1)
-        return best
+                best_d = ex * ex + ey * ey
+                best, seg = self._sl[a] + t * (self._sl[a + 1] - self._sl[a]), (a + 1 if t >= 1.0 else a)
+        return best, min(seg, n - 1)
 
     def _pose_at(self, s: float) -> tuple[float, float, float]:
         """Point and direction of the path at arc length ``s`` (on the segment containing it)."""
-        s = min(max(s, 0.0), self.length_m)
-        a = min(int(np.searchsorted(self.s, s, side="right") - 1), len(self.s) - 2)
-        t = (s - self.s[a]) / max(self.s[a + 1] - self.s[a], 1e-9)
-        p = self.xy[a] + t * (self.xy[a + 1] - self.xy[a])
-        return float(p[0]), float(p[1]), float(self.yaw[a])
+        S = self._sl
+        s = min(max(s, 0.0), S[-1])
+        a = min(bisect.bisect_right(S, s) - 1, len(S) - 2)
+        t = (s - S[a]) / max(S[a + 1] - S[a], 1e-9)
+        return (self._x[a] + t * (self._x[a + 1] - self._x[a]), self._y[a] + t * (self._y[a + 1] - self._y[a]),
+                self._yawl[a])
 
     def steer(self, xy, yaw: float, speed_mps: float) -> float:
         """CARLA steer in [-1, 1] to follow the path from the pose (xy (2,), yaw rad) at ``speed_mps``.
@@ -83,7 +108,7 @@ class PathTracker:
         half = 0.5 * spec.wheelbase_m
         c, s = math.cos(yaw), math.sin(yaw)
         rx, ry = float(xy[0]) - half * c, float(xy[1]) - half * s
-        s_rear = self._project((rx, ry))
+        s_rear, _ = self._nearest(rx, ry, self.index)
         look = min(max(cfg.lookahead_min_m, cfg.lookahead_s * speed_mps), cfg.lookahead_max_m)
         px, py, _ = self._pose_at(s_rear + look)
         dx, dy = px - rx, py - ry
@@ -92,12 +117,4 @@ class PathTracker:
         if d2 < 0.25:
             return 0.0
         delta = math.atan(spec.wheelbase_m * 2.0 * y / d2)
-        return float(np.clip(-delta / spec.max_steer_rad, -1.0, 1.0))
-
-    def _project(self, xy) -> float:
-        """Arc length of ``xy`` near the ego's index, without moving the index."""
-        saved = self.index
-        try:
-            return self.locate(xy)
-        finally:
-            self.index = saved
+        return min(1.0, max(-1.0, -delta / spec.max_steer_rad))

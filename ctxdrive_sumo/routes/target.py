@@ -31,8 +31,12 @@ class TargetPointPlanner:
     """Stateful per route; ``update(ego_xy)`` returns (target_xyz (3,), command int)."""
 
     def __init__(self, sparse: SparsePlan, config: TargetPlannerConfig = TargetPlannerConfig()):
-        self._xyz = np.asarray(sparse.xyz, dtype=np.float64)
-        self._options = np.asarray(sparse.options)
+        self._xyz = np.array(sparse.xyz, dtype=np.float64)
+        self._xyz.setflags(write=False)  # rows are handed to the agent as they are
+        self._options = [int(o) for o in sparse.options]
+        self._x, self._y = self._xyz[:, 0].tolist(), self._xyz[:, 1].tolist()
+        # length of the step into each point (plain floats: the loop below runs every tick)
+        self._step_m = [0.0] + np.hypot(np.diff(self._xyz[:, 0]), np.diff(self._xyz[:, 1])).tolist()
         self._first = 0  # index of the first remaining point
         self._config = config
 
@@ -42,16 +46,17 @@ class TargetPointPlanner:
 
     def update(self, ego_xy) -> tuple[np.ndarray, int]:
         if self.remaining == 1:
-            return self._xyz[self._first], int(self._options[self._first])
+            return self._xyz[self._first], self._options[self._first]
         ex, ey = float(ego_xy[0]), float(ego_xy[1])
+        X, Y, step, cfg = self._x, self._y, self._step_m, self._config
         pop_to, farthest, acc = 0, -math.inf, 0.0
-        for k in range(self._first + 1, len(self._xyz)):
-            if acc > self._config.max_distance_m:
+        for k in range(self._first + 1, len(X)):
+            if acc > cfg.max_distance_m:
                 break
-            acc += float(np.linalg.norm(self._xyz[k, :2] - self._xyz[k - 1, :2]))
-            d = math.hypot(self._xyz[k, 0] - ex, self._xyz[k, 1] - ey)
-            if d <= self._config.min_distance_m and d > farthest:
+            acc += step[k]
+            d = math.hypot(X[k] - ex, Y[k] - ey)
+            if d <= cfg.min_distance_m and d > farthest:
                 farthest, pop_to = d, k - self._first
-        self._first = min(self._first + pop_to, len(self._xyz) - 2)
+        self._first = min(self._first + pop_to, len(X) - 2)
         nxt = self._first + 1
-        return self._xyz[nxt], int(self._options[nxt])
+        return self._xyz[nxt], self._options[nxt]

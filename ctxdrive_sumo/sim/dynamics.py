@@ -11,7 +11,7 @@ Steering: CARLA's convention, steer +1 is full RIGHT, so the road-wheel angle is
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 from ctxdrive_sumo.control import Control
 
@@ -88,4 +88,4 @@ def step_bicycle(state: EgoDynamicsState, control: Control, spec: EgoVehicleSpec
     x = state.x + v_mid * math.cos(yaw_mid + beta) * dt_s
     y = state.y + v_mid * math.sin(yaw_mid + beta) * dt_s
     yaw = math.atan2(math.sin(yaw), math.cos(yaw))
-    return replace(state, x=x, y=y, yaw=yaw, speed_mps=v_new, steer_rad=delta, accel_mps2=(v_new - v) / dt_s)
+    return EgoDynamicsState(x=x, y=y, yaw=yaw, speed_mps=v_new, steer_rad=delta, accel_mps2=(v_new - v) / dt_s)

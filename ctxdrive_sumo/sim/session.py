@@ -21,11 +21,11 @@ import sumo
 
 from ctxdrive_sumo.control import Control
 from ctxdrive_sumo.errors import SimulationError
-from ctxdrive_sumo.frames import centre_to_front, front_to_centre, sumo_angle_to_yaw, yaw_to_sumo_angle
+from ctxdrive_sumo.frames import sumo_angle_to_yaw, yaw_to_sumo_angle
 from ctxdrive_sumo.routes.plan import RoutePlan
 from ctxdrive_sumo.scenario import Scenario
 from ctxdrive_sumo.sim.dynamics import EgoDynamicsState, EgoVehicleSpec
-from ctxdrive_sumo.sim.snapshot import Actors, ActorKind, EgoState, WorldSnapshot, frozen_array
+from ctxdrive_sumo.sim.snapshot import Actors, ActorKind, EgoState, WorldSnapshot
 
 EGO_ID = "ego"
 EGO_TYPE = "ctxdrive_ego"
@@ -108,6 +108,7 @@ class SumoSession:
         self._api = api
         C = api.constants if hasattr(api, "constants") else api
         self._C = C
+        self._tls_var = C.TL_RED_YELLOW_GREEN_STATE
         for tls in api.trafficlight.getIDList():
             api.trafficlight.subscribe(tls, [C.TL_RED_YELLOW_GREEN_STATE])
 
@@ -147,6 +148,7 @@ class SumoSession:
         api.vehicle.setLaneChangeMode(EGO_ID, 0)
         state = EgoDynamicsState(x=float(x), y=float(y), yaw=yaw)
         self.apply_ego(state)
+        # its own subscription: the ego is missing from its context results when it is off the network
         api.vehicle.subscribe(EGO_ID, [C.VAR_POSITION3D, C.VAR_LANE_ID, C.VAR_LANEPOSITION])
         r = self.config.context_radius_m
         api.vehicle.subscribeContext(EGO_ID, C.CMD_GET_VEHICLE_VARIABLE, r, [
@@ -170,8 +172,9 @@ class SumoSession:
 
     def apply_ego(self, state: EgoDynamicsState) -> None:
         """Move the SUMO ego to the dynamics pose (moveToXY takes the front bumper and a SUMO angle)."""
-        fx, fy = centre_to_front((state.x, state.y), state.yaw, self.ego_spec.length_m)
-        self._api.vehicle.moveToXY(EGO_ID, "", -1, float(fx), float(fy), yaw_to_sumo_angle(state.yaw),
+        half = 0.5 * self.ego_spec.length_m
+        fx, fy = state.x + half * math.cos(state.yaw), state.y + half * math.sin(state.yaw)
+        self._api.vehicle.moveToXY(EGO_ID, "", -1, fx, fy, yaw_to_sumo_angle(state.yaw),
                                    keepRoute=2, matchThreshold=MATCH_THRESHOLD_M)
         if self.config.gui:
             self._api.vehicle.setSpeed(EGO_ID, max(0.0, state.speed_mps))
@@ -184,18 +187,21 @@ class SumoSession:
 
     # -- the snapshot -------------------------------------------------------------------
     def snapshot(self, tick: int, ego: EgoDynamicsState, control: Control) -> WorldSnapshot:
-        api, C, spec = self._api, self._C, self.ego_spec
-        sub = api.vehicle.getSubscriptionResults(EGO_ID)
-        if not sub:
+        """The world at ``tick``: the ego from the dynamics (SUMO adds z and the lane it mapped
+        the ego to), the actors and lights from the subscriptions."""
+        C, spec = self._C, self.ego_spec
+        own = self._api.vehicle.getSubscriptionResults(EGO_ID)
+        if not own:
             raise SimulationError("the ego vehicle left the SUMO simulation")
-        z = float(sub[C.VAR_POSITION3D][2])
         ego_state = EgoState(
-            xy=np.array([ego.x, ego.y]), z=z, yaw=ego.yaw, speed_mps=ego.speed_mps, accel_mps2=ego.accel_mps2,
-            steer_rad=ego.steer_rad, length=spec.length_m, width=spec.width_m, height=spec.height_m,
-            lane_id=sub[C.VAR_LANE_ID], lane_pos=float(sub[C.VAR_LANEPOSITION]), control=control)
-        tls = {tid: res[C.TL_RED_YELLOW_GREEN_STATE] for tid, res in api.trafficlight.getAllSubscriptionResults().items()}
+            xy=np.array((ego.x, ego.y)), z=float(own[C.VAR_POSITION3D][2]), yaw=ego.yaw, speed_mps=ego.speed_mps,
+            accel_mps2=ego.accel_mps2, steer_rad=ego.steer_rad, length=spec.length_m, width=spec.width_m,
+            height=spec.height_m, lane_id=own[C.VAR_LANE_ID], lane_pos=float(own[C.VAR_LANEPOSITION]),
+            control=control)
+        tls = {tid: res[self._tls_var] for tid, res in self._api.trafficlight.getAllSubscriptionResults().items()}
         return WorldSnapshot(tick=tick, step_length_s=self.scenario.step_length_s, ego=ego_state,
-                             actors=self._actors(), tls_states=tls)
+                             actors=self._actors(self._api.vehicle.getContextSubscriptionResults(EGO_ID)),
+                             tls_states=tls)
 
     def _type(self, type_id: str) -> tuple[float, float, float, int]:
         info = self._type_cache.get(type_id)
@@ -207,34 +213,28 @@ class SumoSession:
             self._type_cache[type_id] = info
         return info
 
-    def _actors(self) -> Actors:
+    def _actors(self, results: dict) -> Actors:
+        """Actors from the context results, in id order (deterministic).  Plain math per actor:
+        there are a handful, and numpy calls on tiny arrays would cost more than the work."""
         C = self._C
-        results = self._api.vehicle.getContextSubscriptionResults(EGO_ID)
+        POS, ANGLE, SPEED, TYPE, LANE, LANEPOS, SIGNALS, VEHICLE = (
+            C.VAR_POSITION3D, C.VAR_ANGLE, C.VAR_SPEED, C.VAR_TYPE, C.VAR_LANE_ID, C.VAR_LANEPOSITION, C.VAR_SIGNALS,
+            C.VAR_VEHICLE)
+        pedestrian = int(ActorKind.PEDESTRIAN)
         rows = []
-        for aid, res in results.items():
-            if aid == EGO_ID:
-                continue
-            is_person = C.VAR_VEHICLE in res
-            if is_person and res[C.VAR_VEHICLE]:
-                continue  # riding in a vehicle
-            length, width, height, kind = self._type(res[C.VAR_TYPE])
-            if is_person:
-                kind = int(ActorKind.PEDESTRIAN)
-            x, y, z = res[C.VAR_POSITION3D]
-            rows.append((aid, res[C.VAR_TYPE], kind, x, y, z, res[C.VAR_ANGLE], res[C.VAR_SPEED], length, width,
-                         height, res[C.VAR_LANE_ID], res[C.VAR_LANEPOSITION], 0 if is_person else res[C.VAR_SIGNALS]))
-        if not rows:
-            return Actors.empty()
-        rows.sort(key=lambda r: r[0])  # deterministic order
-        cols = list(zip(*rows))
-        kind = frozen_array(cols[2], np.int8)
-        yaw = frozen_array(sumo_angle_to_yaw(np.array(cols[6], dtype=np.float64)), np.float64)
-        length = frozen_array(cols[8], np.float64)
-        front = np.stack([cols[3], cols[4]], axis=-1)
-        reach = np.where(kind != int(ActorKind.PEDESTRIAN), length, 0.0)  # persons: the position is the centre
-        xy = front_to_centre(front, yaw, reach)
-        return Actors(ids=cols[0], type_ids=cols[1], kind=kind, xy=frozen_array(xy, np.float64),
-                      z=frozen_array(cols[5], np.float64), yaw=yaw, speed=frozen_array(cols[7], np.float64),
-                      length=length, width=frozen_array(cols[9], np.float64),
-                      height=frozen_array(cols[10], np.float64), lane_ids=cols[11],
-                      lane_pos=frozen_array(cols[12], np.float64), signals=frozen_array(cols[13], np.int32))
+        for aid in sorted(results):
+            res = results[aid]
+            is_person = VEHICLE in res
+            if aid == EGO_ID or (is_person and res[VEHICLE]):
+                continue  # the ego; a person riding in a vehicle
+            type_id = res[TYPE]
+            length, width, height, kind = self._type(type_id)
+            x, y, z = res[POS]
+            yaw = sumo_angle_to_yaw(res[ANGLE])
+            if is_person:  # a person's position is its centre; a vehicle's its front bumper
+                kind, signals = pedestrian, 0
+            else:
+                x, y, signals = x - 0.5 * length * math.cos(yaw), y - 0.5 * length * math.sin(yaw), res[SIGNALS]
+            rows.append((aid, type_id, kind, x, y, z, yaw, res[SPEED], length, width, height, res[LANE],
+                         res[LANEPOS], signals))
+        return Actors.from_rows(rows)

@@ -8,6 +8,7 @@ from east.  Time is the integer ``tick``; seconds are derived.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 from enum import IntEnum
 from typing import Mapping
 
@@ -70,35 +71,43 @@ class Actors:
 
     @classmethod
     def empty(cls) -> "Actors":
-        z = frozen_array([], np.float64)
-        return cls((), (), frozen_array([], np.int8), frozen_array(np.zeros((0, 2)), np.float64), z, z, z, z, z, z, (), z,
-                   frozen_array([], np.int32))
+        return _NO_ACTORS
 
     @classmethod
     def from_rows(cls, rows: list[tuple]) -> "Actors":
-        """Build from rows (id, type_id, kind, x, y, z, yaw, speed, length, width, height, lane_id, lane_pos, signals)."""
+        """Build from rows (id, type_id, kind, x, y, z, yaw, speed, length, width, height, lane_id, lane_pos, signals).
+
+        Built every tick for a handful of actors, so the cost is in the number of numpy
+        calls, not in N: all float columns come from one read-only (9, N) block (each a
+        contiguous row of it; ``xy`` its first two rows, transposed).
+        """
         if not rows:
-            return cls.empty()
-        cols = list(zip(*rows))
-        return cls(
-            ids=tuple(cols[0]),
-            type_ids=tuple(cols[1]),
-            kind=frozen_array(cols[2], np.int8),
-            xy=frozen_array(np.stack([cols[3], cols[4]], axis=-1), np.float64),
-            z=frozen_array(cols[5], np.float64),
-            yaw=frozen_array(cols[6], np.float64),
-            speed=frozen_array(cols[7], np.float64),
-            length=frozen_array(cols[8], np.float64),
-            width=frozen_array(cols[9], np.float64),
-            height=frozen_array(cols[10], np.float64),
-            lane_ids=tuple(cols[11]),
-            lane_pos=frozen_array(cols[12], np.float64),
-            signals=frozen_array(cols[13], np.int32),
-        )
+            return _NO_ACTORS
+        ids, type_ids, kind, x, y, z, yaw, speed, length, width, height, lane_ids, lane_pos, signals = zip(*rows)
+        f = frozen_array((x, y, z, yaw, speed, length, width, height, lane_pos), np.float64)
+        return cls(ids=ids, type_ids=type_ids, kind=frozen_array(kind, np.int8), xy=f[:2].T, z=f[2], yaw=f[3],
+                   speed=f[4], length=f[5], width=f[6], height=f[7], lane_ids=lane_ids, lane_pos=f[8],
+                   signals=frozen_array(signals, np.int32))
+
+    @cached_property
+    def boxes(self) -> list[tuple[float, ...]]:
+        """Per actor (x, y, yaw, length, width, z, height, half diagonal) in plain floats, computed
+        once per snapshot for the per-tick geometry kernels (collision, contact), which loop
+        over a handful of actors where numpy's per-call overhead would dominate."""
+        if not self.ids:
+            return []
+        cols = np.stack([self.xy[:, 0], self.xy[:, 1], self.yaw, self.length, self.width, self.z, self.height,
+                         0.5 * np.hypot(self.length, self.width)])
+        return [tuple(row) for row in cols.T.tolist()]
 
     @property
     def is_pedestrian(self) -> np.ndarray:
         return self.kind == ActorKind.PEDESTRIAN
+
+
+_z = frozen_array([], np.float64)
+_NO_ACTORS = Actors((), (), frozen_array([], np.int8), frozen_array(np.zeros((0, 2)), np.float64), _z, _z, _z, _z, _z,
+                    _z, (), _z, frozen_array([], np.int32))
 
 
 @dataclass(frozen=True, eq=False)

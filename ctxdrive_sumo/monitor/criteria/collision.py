@@ -35,33 +35,28 @@ from ctxdrive_sumo.sim.snapshot import ActorKind, Actors, EgoState, WorldSnapsho
 OBSTACLE_QUERY_MARGIN_M = 8.0
 
 
-def z_overlap(z0, h0, z1, h1) -> np.ndarray:
-    """Vertical extents [z0, z0 + h0] and [z1, z1 + h1] overlap (broadcasting) -> bool."""
-    return (np.asarray(z1) <= z0 + h0) & (np.asarray(z0) <= np.asarray(z1) + np.asarray(h1))
-
-
-def actor_contacts(ego: EgoState, actors: Actors) -> np.ndarray:
+def actor_contacts(ego: EgoState, actors: Actors) -> list[int]:
     """Indices of actors whose boxes overlap the ego's (2-D box and vertical extent), nearest first.
 
-    A vectorised bounding-circle prefilter (the largest actor's half diagonal) leaves
-    the exact separating-axis test to the few actors that can touch the ego.
+    ``ego`` is anything with ``xy, z, yaw, length, width, height`` (an EgoState or a
+    proposed pose).  A bounding-circle test per actor leaves the exact separating-axis
+    test to the few actors that can touch the ego.
     """
     if len(actors) == 0:
-        return np.zeros(0, dtype=np.int64)
-    dx, dy = actors.xy[:, 0] - ego.xy[0], actors.xy[:, 1] - ego.xy[1]
-    d2 = dx * dx + dy * dy
-    reach = 0.5 * math.hypot(ego.length, ego.width) + 0.5 * math.hypot(actors.length.max(), actors.width.max())
-    cand = np.flatnonzero(d2 < reach * reach)
-    if cand.size == 0:
-        return cand
-    cand = cand[z_overlap(ego.z, ego.height, actors.z[cand], actors.height[cand])]
-    if cand.size == 0:
-        return cand
-    box = (float(ego.xy[0]), float(ego.xy[1]), float(ego.yaw), float(ego.length), float(ego.width))
-    hit = [int(i) for i in cand if boxes_overlap(box, (float(actors.xy[i, 0]), float(actors.xy[i, 1]),
-                                                         float(actors.yaw[i]), float(actors.length[i]),
-                                                         float(actors.width[i])))]
-    return np.asarray(sorted(hit, key=lambda i: d2[i]), dtype=np.int64)
+        return []
+    ex, ey, z0, z1 = float(ego.xy[0]), float(ego.xy[1]), ego.z, ego.z + ego.height
+    r_ego = 0.5 * math.hypot(ego.length, ego.width)
+    box, hits = None, []
+    for i, (x, y, yaw, length, width, z, height, radius) in enumerate(actors.boxes):
+        dx, dy, reach = x - ex, y - ey, r_ego + radius
+        d2 = dx * dx + dy * dy
+        if d2 >= reach * reach or z > z1 or z0 > z + height:
+            continue
+        box = box or (ex, ey, float(ego.yaw), float(ego.length), float(ego.width))
+        if boxes_overlap(box, (x, y, yaw, length, width)):
+            hits.append((d2, i))
+    hits.sort()
+    return [i for _, i in hits]
 
 
 class ObstacleSet:
