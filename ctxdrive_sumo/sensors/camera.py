@@ -3,7 +3,7 @@
 Per camera and frame:
 1. the ground is a plane at the ego's elevation, so its image is a homography of
    the world-aligned ground texture (``cv2.warpPerspective``, rows below the horizon
-   only); the sky is a fixed gradient above the horizon; distant rows fade into haze;
+   only, each band of rows from the mip level that matches its ground footprint); the sky is a fixed gradient above the horizon; distant rows fade into haze;
 2. faces (extruded obstacles, traffic-light structures with lit lamps, actor boxes)
    are back-face culled, frustum culled, clipped against the near plane
    (Sutherland-Hodgman, so nothing behind the camera is mirrored), sorted far to near
@@ -26,7 +26,7 @@ import cv2
 import numpy as np
 
 from ctxdrive_sumo.sensors.config import CameraConfig
-from ctxdrive_sumo.sensors.scene import FaceGrid, FaceSet, Lamps, light_structures, obstacle_faces
+from ctxdrive_sumo.sensors.scene import ActorMeshes, FaceGrid, FaceSet, Lamps, light_structures, obstacle_faces
 from ctxdrive_sumo.sensors.signals import LightStrips
 from ctxdrive_sumo.sensors.static_raster import StaticRaster
 from ctxdrive_sumo.world.map import WorldMap
@@ -53,6 +53,45 @@ def ground_texture(raster: StaticRaster, seed: int = 7) -> np.ndarray:
     return np.clip(tex, 0, 255).astype(np.uint8)
 
 
+#: coarsest mip level of the ground texture (level L has 2**L times the raster's metres per pixel)
+MAX_MIP_LEVEL = 3
+
+
+def texture_pyramid(texture: np.ndarray, world_from_px: np.ndarray,
+                    levels: int = MAX_MIP_LEVEL) -> tuple[tuple[np.ndarray, np.ndarray], ...]:
+    """Mip levels 0..levels of the ground texture, each (image, (3, 3) its pixel (u, v, 1) -> world).
+
+    Level L is the texture area-averaged by 2**L: far ground rows sample it instead of the
+    full-resolution texture, which both removes the aliasing of a minified texture and keeps
+    the warp's memory reads local (the full texture of a town is over 100 MB).
+    """
+    out = [(texture, world_from_px)]
+    h0, w0 = texture.shape[:2]
+    for level in range(1, levels + 1):
+        prev = out[-1][0]
+        img = cv2.resize(prev, ((prev.shape[1] + 1) // 2, (prev.shape[0] + 1) // 2), interpolation=cv2.INTER_AREA)
+        sx, sy = w0 / img.shape[1], h0 / img.shape[0]  # level pixel centre (u + 0.5) s - 0.5 in level-0 pixels
+        to_level0 = np.array([[sx, 0.0, 0.5 * sx - 0.5], [0.0, sy, 0.5 * sy - 0.5], [0.0, 0.0, 1.0]])
+        out.append((img, world_from_px @ to_level0))
+    return tuple(out)
+
+
+def mip_bands(depth_per_row: np.ndarray, v0: int, focal_px: float, m_per_px: float,
+              levels: int = MAX_MIP_LEVEL) -> tuple[tuple[int, int, int], ...]:
+    """Runs of ground rows (first row, end row, mip level), image rows from ``v0``: the level
+    whose texel matches the width one pixel of the row covers on the ground (depth / f)."""
+    rows = np.arange(v0, len(depth_per_row))
+    if not len(rows):
+        return ()
+    footprint = depth_per_row[rows] / focal_px
+    with np.errstate(divide="ignore"):
+        level = np.clip(np.floor(np.log2(np.maximum(footprint / m_per_px, 1e-9))), 0, levels).astype(int)
+    cuts = np.flatnonzero(np.diff(level)) + 1
+    starts = np.r_[0, cuts]
+    ends = np.r_[cuts, len(rows)]
+    return tuple((int(rows[a]), int(rows[b - 1]) + 1, int(level[a])) for a, b in zip(starts, ends))
+
+
 @dataclass(frozen=True, eq=False)
 class CameraView:
     """Per-camera constants derived once from a :class:`CameraConfig` (cropped image)."""
@@ -65,10 +104,16 @@ class CameraView:
     ground_depth: np.ndarray  # (H,) float64 depth of the ground per row (inf where sky)
     fog: np.ndarray  # (H,) float64 ground haze factor per row in [0, 1]
     background: np.ndarray  # (H, W, 3) uint8 sky gradient; haze at and below the horizon
+    bands: tuple[tuple[int, int, int, np.ndarray], ...]  # (row0, row1, mip level, K shifted up by row0)
+    frustum: np.ndarray  # (4, 3) unit inward normals of the side planes (through the camera centre)
+    fog_rows: slice  # the ground rows (from ground_v0) with haze > 0
+    fog_alpha: np.ndarray  # (R, 1, 1) haze factor of those rows
+    depth_image: np.ndarray  # (H, W) float32 depth of an empty scene (ground, else max_depth_m)
 
 
-def make_view(cfg: CameraConfig) -> CameraView:
-    """Precompute the per-row/column constants of one camera."""
+def make_view(cfg: CameraConfig, texture_m_per_px: float) -> CameraView:
+    """Precompute the per-row/column constants of one camera (``texture_m_per_px``: the ground
+    texture's resolution, which sets the rows that sample each mip level)."""
     w, h = cfg.crop_width_px, cfg.crop_height_px
     f = cfg.focal_px
     cx, cy = cfg.principal_px
@@ -84,7 +129,17 @@ def make_view(cfg: CameraConfig) -> CameraView:
     t = np.clip((np.arange(h) - horizon_v) / -max(horizon_v, 1.0), 0.0, 1.0)[:, None] ** 0.7  # 0 at horizon
     sky_rows = (HAZE * (1 - t) + SKY_TOP * t).astype(np.uint8)
     background = np.repeat(sky_rows[:, None, :], w, axis=1)
-    return CameraView(cfg, horizon_v, v0, xn, yn, depth, fog, background)
+    bands = tuple((a, b, level, np.array([[1.0, 0.0, 0.0], [0.0, 1.0, -a], [0.0, 0.0, 1.0]]) @ cfg.intrinsics)
+                  for a, b, level in mip_bands(depth, v0, f, texture_m_per_px))
+    # pixel centres span [-0.5, W - 0.5]: u = f x / z + cx >= -0.5  <=>  f x + (cx + 0.5) z >= 0, etc.
+    frustum = np.array([[f, 0.0, cx + 0.5], [-f, 0.0, w - 0.5 - cx], [0.0, f, cy + 0.5], [0.0, -f, h - 0.5 - cy]])
+    frustum /= np.linalg.norm(frustum, axis=1, keepdims=True)
+    hazy = np.flatnonzero(fog[v0:] > 0)  # contiguous: the haze grows towards the horizon
+    fog_rows = slice(int(hazy[0]), int(hazy[-1]) + 1) if len(hazy) else slice(0, 0)
+    fog_alpha = fog[v0:][fog_rows][:, None, None]
+    depth_image = np.repeat(np.minimum(depth, cfg.max_depth_m).astype(np.float32)[:, None], w, axis=1)
+    return CameraView(cfg, horizon_v, v0, xn, yn, depth, fog, background, bands, frustum, fog_rows, fog_alpha,
+                      depth_image)
 
 
 @dataclass(frozen=True, eq=False)
@@ -92,18 +147,22 @@ class CameraStatic:
     """Per-network inputs of the cameras."""
 
     raster: StaticRaster
-    texture: np.ndarray
+    textures: tuple[tuple[np.ndarray, np.ndarray], ...]  # ground texture mip levels (see texture_pyramid)
     strips: LightStrips
     quads: FaceGrid  # obstacle sides, traffic-light structures
     caps: FaceGrid  # obstacle tops (non-convex polygons)
     lamps: Lamps
+    world_from_raster: np.ndarray  # (3, 3) raster pixel (u, v, 1) -> world (x, y, 1)
+    actors: ActorMeshes  # memoised actor meshes (results never depend on what is cached)
 
 
 def build_camera_static(world: WorldMap, raster: StaticRaster, strips: LightStrips) -> CameraStatic:
     sides, tops = obstacle_faces(world.obstacles)
     structures, lamps = light_structures(strips)
-    return CameraStatic(raster, ground_texture(raster), strips, FaceGrid(FaceSet.concat([sides, structures])),
-                        FaceGrid(tops), lamps)
+    world_from_px = raster.world_from_px_matrix()
+    return CameraStatic(raster, texture_pyramid(ground_texture(raster), world_from_px), strips,
+                        FaceGrid(FaceSet.concat([sides, structures])), FaceGrid(tops), lamps, world_from_px,
+                        ActorMeshes())
 
 
 @dataclass(frozen=True, eq=False)

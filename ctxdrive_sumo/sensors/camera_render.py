@@ -1,4 +1,16 @@
-"""The per-frame camera pass (see :mod:`ctxdrive_sumo.sensors.camera` for the model)."""
+"""The per-frame camera pass (see :mod:`ctxdrive_sumo.sensors.camera` for the model).
+
+Work is shared as far as the geometry allows, because the three cameras of the rig
+sit at one point and differ only in yaw:
+
+1. per frame: the face sets near the ego (static faces memoised while the ego stays
+   within a few metres, lamps lit by the lights' states, actor boxes);
+2. per camera position: distance and back-face culling (:func:`_precull`), once for
+   every camera mounted there;
+3. per camera: a bounding-sphere frustum test, then the exact per-vertex work
+   (transform, frustum test, near-plane clipping, projection) on what is left, and
+   painting far to near.
+"""
 
 from __future__ import annotations
 
@@ -11,7 +23,7 @@ import numpy as np
 from ctxdrive_sumo.sensors.camera import HAZE, TERRAIN, CameraPose, CameraStatic, CameraView, camera_pose
 from ctxdrive_sumo.sensors.classes import CameraClass
 from ctxdrive_sumo.sensors.geometry import clip_near
-from ctxdrive_sumo.sensors.scene import FaceSet, actor_faces, lamp_faces
+from ctxdrive_sumo.sensors.scene import FaceSet, lamp_faces
 from ctxdrive_sumo.sensors.signals import strip_classes
 from ctxdrive_sumo.sim.snapshot import WorldSnapshot
 
@@ -21,15 +33,54 @@ _LAMP_BIAS_M = -0.5  # lamps sort 0.5 m nearer than they are, so they are drawn 
 
 
 @dataclass(frozen=True, eq=False)
+class _Candidates:
+    """Faces that survive the distance and back-face culls from one camera position."""
+
+    verts: np.ndarray  # (F, K, 3) world
+    normal: np.ndarray  # (F, 3)
+    centre: np.ndarray  # (F, 3)
+    radius: np.ndarray  # (F,)
+    rgb: np.ndarray  # (F, 3) uint8
+    cls: np.ndarray  # (F,) uint8
+    dist: np.ndarray  # (F,) distance of the centre from the camera, m
+    key: np.ndarray  # (F,) sort distance (dist + bias), m
+    convex: bool
+
+    def __len__(self) -> int:
+        return len(self.dist)
+
+
+@dataclass(frozen=True, eq=False)
 class _Draws:
-    """Visible polygons of one face set for one camera, struct of arrays."""
+    """Visible polygons of one candidate set for one camera, struct of arrays."""
 
     key: np.ndarray  # (D,) sort distance, m
     polys: list  # D int32 (M, 2) fixed-point pixel polygons
     rgb: np.ndarray  # (D, 3) uint8 (fogged)
     cls: np.ndarray  # (D,) uint8
-    plane: np.ndarray  # (D, 4) camera-frame plane n . X = d as (nx, ny, nz, d)
+    plane: np.ndarray | None  # (D, 4) camera-frame plane n . X = d as (nx, ny, nz, d); only for depth
     convex: bool
+
+
+def _precull(sets: Sequence[tuple[FaceSet, object]], pos: np.ndarray, far_m: float) -> _Candidates | None:
+    """Faces of ``sets`` ((face set, sort bias: scalar or per face), all convex or all not) that lie
+    within ``far_m`` of ``pos`` and face it; concatenated in the order given."""
+    parts = []
+    for fs, bias in sets:
+        if not len(fs):
+            continue
+        d = fs.centre - pos
+        dist = np.sqrt(np.einsum("ij,ij->i", d, d))
+        idx = np.flatnonzero((dist - fs.radius < far_m) & (np.einsum("ij,ij->i", fs.normal, d) < 0))
+        if len(idx):
+            key = dist[idx] + (bias[idx] if np.ndim(bias) else bias)
+            parts.append((fs.verts[idx], fs.normal[idx], fs.centre[idx], fs.radius[idx], fs.rgb[idx], fs.cls[idx],
+                          dist[idx], key, fs.convex))
+    if not parts:
+        return None
+    if len(parts) == 1:
+        return _Candidates(*parts[0])
+    return _Candidates(*(np.concatenate(col) for col in list(zip(*parts))[:8]), parts[0][8])
 
 
 def _outside(pc: np.ndarray, view: CameraView) -> np.ndarray:
@@ -43,21 +94,17 @@ def _outside(pc: np.ndarray, view: CameraView) -> np.ndarray:
             | (f * y + (cy + 0.5) * z < 0).all(1) | (f * y + (cy - h + 0.5) * z > 0).all(1))
 
 
-def _collect(fs: FaceSet, bias_m, pose: CameraPose, view: CameraView) -> _Draws | None:
-    """Cull, clip and project one face set; None when nothing of it is visible.
-
-    ``bias_m``: sort-distance bias, a scalar or one value per face (F,).
-    """
+def _collect(c: _Candidates, pose: CameraPose, view: CameraView, with_planes: bool) -> _Draws | None:
+    """Frustum-cull, clip and project one candidate set for one camera; None when nothing is visible."""
     cfg = view.cfg
-    if not len(fs):
-        return None
-    d = fs.centre - pose.pos
-    dist = np.sqrt(np.einsum("ij,ij->i", d, d))
-    idx = np.flatnonzero((dist - fs.radius < cfg.far_m) & (np.einsum("ij,ij->i", fs.normal, d) < 0))
+    rot_t = pose.rot.T
+    cc = c.centre @ rot_t + pose.t  # centres, camera frame
+    sphere_in = (cc @ view.frustum.T > -c.radius[:, None]).all(1) & (cc[:, 2] + c.radius >= cfg.near_m)
+    idx = np.flatnonzero(sphere_in)  # a conservative test on the bounding spheres first ...
     if not len(idx):
         return None
-    pc = fs.verts[idx] @ pose.rot.T + pose.t
-    keep = ~_outside(pc, view)
+    pc = c.verts[idx] @ rot_t + pose.t
+    keep = ~_outside(pc, view)  # ... then the exact one on the vertices of what is left
     idx, pc = idx[keep], pc[keep]
     if not len(idx):
         return None
@@ -66,19 +113,20 @@ def _collect(fs: FaceSet, bias_m, pose: CameraPose, view: CameraView) -> _Draws 
     front = (pc[..., 2] >= cfg.near_m).all(1)
     z = np.where(front[:, None, None], pc[..., 2:3], 1.0)  # faces crossing the near plane are redone below
     polys = list(np.rint((f * pc[..., :2] / z + cxy) * _SCALE).astype(np.int32))
-    for i in np.flatnonzero(~front):
+    for i in np.flatnonzero(~front).tolist():
         clipped = clip_near(pc[i], cfg.near_m)
         polys[i] = np.rint((f * clipped[:, :2] / clipped[:, 2:3] + cxy) * _SCALE).astype(np.int32)
-    n_c = fs.normal[idx] @ pose.rot.T
-    c_c = fs.centre[idx] @ pose.rot.T + pose.t
-    plane = np.c_[n_c, np.einsum("ij,ij->i", n_c, c_c)]
-    fog = np.clip((dist[idx] - cfg.fog_start_m) / (cfg.far_m - cfg.fog_start_m), 0.0, 1.0)[:, None]
-    rgb = (fs.rgb[idx] * (1.0 - fog) + HAZE * fog).astype(np.uint8)
-    bias = bias_m[idx] if np.ndim(bias_m) else bias_m
-    return _Draws(dist[idx] + bias, polys, rgb, fs.cls[idx], plane, fs.convex)
+    plane = None
+    if with_planes:
+        n_c = c.normal[idx] @ rot_t
+        plane = np.c_[n_c, np.einsum("ij,ij->i", n_c, cc[idx])]
+    fog = np.clip((c.dist[idx] - cfg.fog_start_m) / (cfg.far_m - cfg.fog_start_m), 0.0, 1.0)[:, None]
+    rgb = (c.rgb[idx] * (1.0 - fog) + HAZE * fog).astype(np.uint8)
+    return _Draws(c.key[idx], polys, rgb, c.cls[idx], plane, c.convex)
 
 
 def _ground(static: CameraStatic, view: CameraView, pose: CameraPose, ground_z: float, outputs) -> dict:
+    """The empty scene: sky, and the ground texture (or classes) warped onto the rows below the horizon."""
     cfg = view.cfg
     w, h, v0 = cfg.crop_width_px, cfg.crop_height_px, view.ground_v0
     out = {}
@@ -87,26 +135,25 @@ def _ground(static: CameraStatic, view: CameraView, pose: CameraPose, ground_z: 
     if "semantic" in outputs:
         out["semantic"] = np.full((h, w), CameraClass.SKY, dtype=np.uint8)
     if "depth" in outputs:
-        depth = np.minimum(view.ground_depth, cfg.max_depth_m).astype(np.float32)
-        out["depth"] = np.repeat(depth[:, None], w, axis=1)
+        out["depth"] = view.depth_image.copy()
     if v0 >= h:
         return out
-    r, t = pose.rot, pose.t
-    img_from_world = cfg.intrinsics @ np.c_[r[:, 0], r[:, 1], r[:, 2] * ground_z + t]
-    roi = np.array([[1.0, 0.0, 0.0], [0.0, 1.0, -v0], [0.0, 0.0, 1.0]]) @ img_from_world @ \
-        static.raster.world_from_px_matrix()
-    if "rgb" in outputs:
-        ground = cv2.warpPerspective(static.texture, roi, (w, h - v0), flags=cv2.INTER_LINEAR,
-                                     borderMode=cv2.BORDER_CONSTANT, borderValue=TERRAIN)
-        rows = np.flatnonzero(view.fog[v0:] > 0)
-        if len(rows):
-            a = view.fog[v0:][rows][:, None, None]
-            ground[rows] = (ground[rows] * (1.0 - a) + HAZE * a).astype(np.uint8)
-        out["rgb"][v0:] = ground
+    plane = pose.rot.copy()  # world ground plane (x, y, 1) -> camera frame: columns r0, r1, r2 z + t
+    plane[:, 2] = pose.rot[:, 2] * ground_z + pose.t
+    if "rgb" in outputs:  # each band of rows warped straight into the image from its mip level
+        for row0, row1, level, k in view.bands:
+            texture, world_from_px = static.textures[level]
+            cv2.warpPerspective(texture, k @ plane @ world_from_px, (w, row1 - row0), dst=out["rgb"][row0:row1],
+                                flags=cv2.INTER_LINEAR, borderMode=cv2.BORDER_CONSTANT, borderValue=TERRAIN)
+        hazy = out["rgb"][v0:][view.fog_rows]
+        if len(hazy):
+            a = view.fog_alpha
+            hazy[:] = (hazy * (1.0 - a) + HAZE * a).astype(np.uint8)
     if "semantic" in outputs:
-        out["semantic"][v0:] = cv2.warpPerspective(static.raster.classes, roi, (w, h - v0),
-                                                   flags=cv2.INTER_NEAREST, borderMode=cv2.BORDER_CONSTANT,
-                                                   borderValue=0)
+        roi = np.array([[1.0, 0.0, 0.0], [0.0, 1.0, -v0], [0.0, 0.0, 1.0]]) @ cfg.intrinsics @ plane @ \
+            static.world_from_raster
+        cv2.warpPerspective(static.raster.classes, roi, (w, h - v0), dst=out["semantic"][v0:],
+                            flags=cv2.INTER_NEAREST, borderMode=cv2.BORDER_CONSTANT, borderValue=0)
     return out
 
 
@@ -114,20 +161,26 @@ def _paint(out: dict, draws: list[_Draws], view: CameraView) -> None:
     """Painter's algorithm: fill all visible polygons far to near into the requested images."""
     if not draws:
         return
-    keys = np.concatenate([d.key for d in draws])
+    keys = np.concatenate([d.key for d in draws]) if len(draws) > 1 else draws[0].key
     polys = [p for d in draws for p in d.polys]
     convex = [d.convex for d in draws for _ in d.polys]
-    rgb = np.concatenate([d.rgb for d in draws]).tolist()
-    cls = np.concatenate([d.cls for d in draws]).tolist()
-    ids = np.full(out["depth"].shape, -1, np.int32) if "depth" in out else None
-    targets = [(out[k], v) for k, v in (("rgb", rgb), ("semantic", cls)) if k in out]
-    for j in np.argsort(-keys, kind="stable").tolist():
-        poly = polys[j]
-        fill = cv2.fillConvexPoly if convex[j] else (lambda im, p, c, **kw: cv2.fillPoly(im, [p], c, **kw))
-        for image, values in targets:
-            fill(image, poly, values[j], lineType=cv2.LINE_8, shift=_SHIFT)
-        if ids is not None:
-            fill(ids, poly, j, lineType=cv2.LINE_8, shift=_SHIFT)
+    order = np.argsort(-keys, kind="stable").tolist()
+    targets = []
+    if "rgb" in out:
+        targets.append((out["rgb"], np.concatenate([d.rgb for d in draws]).tolist()))
+    if "semantic" in out:
+        targets.append((out["semantic"], np.concatenate([d.cls for d in draws]).tolist()))
+    ids = None
+    if "depth" in out:
+        ids = np.full(out["depth"].shape, -1, np.int32)
+        targets.append((ids, list(range(len(polys)))))
+    fill_convex, fill_poly, line = cv2.fillConvexPoly, cv2.fillPoly, cv2.LINE_8
+    for image, values in targets:
+        for j in order:
+            if convex[j]:
+                fill_convex(image, polys[j], values[j], line, _SHIFT)
+            else:
+                fill_poly(image, [polys[j]], values[j], line, _SHIFT)
     if ids is not None:
         _face_depth(out["depth"], ids, np.concatenate([d.plane for d in draws]), view)
 
@@ -144,12 +197,9 @@ def _face_depth(depth: np.ndarray, ids: np.ndarray, plane: np.ndarray, view: Cam
     depth[rows, cols] = np.clip(z, view.cfg.near_m, view.cfg.max_depth_m)
 
 
-def frame_faces(static: CameraStatic, snapshot: WorldSnapshot, far_m: float) -> list[tuple[FaceSet, object]]:
-    """The per-frame face sets shared by all cameras: (face set, sort bias m: scalar or per face).
-
-    Everything convex goes into one set (fewer, larger array passes per camera); the
-    non-convex obstacle tops are the second.
-    """
+def frame_faces(static: CameraStatic, snapshot: WorldSnapshot, far_m: float) -> list[list[tuple[FaceSet, object]]]:
+    """The per-frame face sets shared by all cameras, as groups of (face set, sort bias m: scalar or
+    per face): the convex faces (static quads, actor boxes, lamps) and the non-convex obstacle tops."""
     ego = snapshot.ego
     strips = static.strips
     if len(strips) and snapshot.tls_states:
@@ -159,29 +209,40 @@ def frame_faces(static: CameraStatic, snapshot: WorldSnapshot, far_m: float) -> 
         lamps = lamp_faces(static.lamps, cls)
     else:
         lamps = static.lamps.faces
-    convex = [static.quads.near(ego.xy, far_m), actor_faces(snapshot.actors), lamps]
-    bias = np.concatenate([np.zeros(len(convex[0]) + len(convex[1])), np.full(len(lamps), _LAMP_BIAS_M)])
-    return [(FaceSet.concat(convex), bias), (static.caps.near(ego.xy, far_m), 0.0)]
+    convex = [(static.quads.near_cached(ego.xy, far_m), 0.0), (static.actors.faces(snapshot.actors), 0.0),
+              (lamps, _LAMP_BIAS_M)]
+    return [convex, [(static.caps.near_cached(ego.xy, far_m), 0.0)]]
 
 
 def render_view(static: CameraStatic, view: CameraView, snapshot: WorldSnapshot,
-                faces: Sequence[tuple[FaceSet, float]], outputs: frozenset[str]) -> dict[str, np.ndarray]:
+                candidates: Sequence[_Candidates], outputs: frozenset[str]) -> dict[str, np.ndarray]:
     """Render one camera: {'rgb': (H, W, 3) uint8, 'semantic': (H, W) uint8, 'depth': (H, W) float32 m},
-    only the requested keys."""
+    only the requested keys; ``candidates`` come from :func:`_precull` at this camera's position."""
     ego = snapshot.ego
     pose = camera_pose(view.cfg, ego.xy, ego.z, ego.yaw)
     out = _ground(static, view, pose, ego.z, outputs)
-    draws = [d for fs, bias in faces if (d := _collect(fs, bias, pose, view)) is not None]
+    with_planes = "depth" in outputs
+    draws = [d for c in candidates if (d := _collect(c, pose, view, with_planes)) is not None]
     _paint(out, draws, view)
     return out
 
 
 def render_cameras(static: CameraStatic, views: Mapping[str, CameraView], snapshot: WorldSnapshot,
                    outputs: Mapping[str, frozenset[str]]) -> dict[str, dict[str, np.ndarray]]:
-    """Render the cameras named in ``outputs`` (camera name -> requested outputs); a pure function."""
+    """Render the cameras named in ``outputs`` (camera name -> requested outputs); a pure function
+    of its arguments (the static near-face memo changes no result)."""
     if not outputs:
         return {}
-    far = max(views[name].cfg.far_m for name in outputs) + 5.0
-    faces = frame_faces(static, snapshot, far)
-    return {name: render_view(static, views[name], snapshot, faces, frozenset(kinds))
-            for name, kinds in outputs.items()}
+    far = max(views[name].cfg.far_m for name in outputs)
+    groups = frame_faces(static, snapshot, far + 5.0)
+    ego = snapshot.ego
+    shared: dict[tuple[float, ...], list[_Candidates]] = {}
+    images = {}
+    for name, kinds in outputs.items():
+        cfg = views[name].cfg
+        key = (*cfg.mount_m.tolist(), cfg.far_m)
+        if key not in shared:  # cameras mounted at one point share the distance and back-face culls
+            pos = camera_pose(cfg, ego.xy, ego.z, ego.yaw).pos
+            shared[key] = [c for g in groups if (c := _precull(g, pos, cfg.far_m)) is not None]
+        images[name] = render_view(static, views[name], snapshot, shared[key], frozenset(kinds))
+    return images

@@ -86,10 +86,17 @@ def take_faces(fs: FaceSet, idx: np.ndarray) -> FaceSet:
 
 
 class FaceGrid:
-    """Face centres bucketed in square cells, to pick the faces near the ego once per frame."""
+    """Face centres bucketed in square cells, to pick the faces near the ego once per frame.
+
+    ``near_cached`` memoises one query: it answers with the faces within ``radius +
+    slack`` of the last query point while the ego stays within ``slack`` of it (a
+    superset of the exact answer, in the same face order, so what the renderer's exact
+    per-camera culls keep is unchanged).
+    """
 
     def __init__(self, fs: FaceSet, cell_m: float = 25.0):
         self.faces, self.cell = fs, cell_m
+        self._memo: tuple[float, float, float, FaceSet] | None = None  # (x, y, radius, faces)
         self._cells: dict[tuple[int, int], np.ndarray] = {}
         if len(fs):
             keys = np.floor(fs.centre[:, :2] / cell_m).astype(np.int64)
@@ -116,6 +123,15 @@ class FaceGrid:
         return take_faces(self.faces, np.sort(idx[d < radius_m]))
 
 
+    def near_cached(self, xy, radius_m: float, slack_m: float = 10.0) -> FaceSet:
+        """A superset of ``near(xy, radius_m)``: the memoised faces near a point within ``slack_m``."""
+        x, y = float(xy[0]), float(xy[1])
+        m = self._memo
+        if m is None or m[2] != radius_m or (m[0] - x) ** 2 + (m[1] - y) ** 2 > slack_m ** 2:
+            m = self._memo = (x, y, radius_m, self.near((x, y), radius_m + slack_m))
+        return m[3]
+
+
 def empty_faces(k: int = 4, convex: bool = True) -> FaceSet:
     return FaceSet(np.zeros((0, k, 3)), np.zeros((0, 3)), np.zeros((0, 3)), np.zeros(0),
                    np.zeros((0, 3), np.uint8), np.zeros(0, np.uint8), convex)
@@ -140,27 +156,21 @@ def id_colours(idents, palette: np.ndarray) -> np.ndarray:
 
 
 # ---------------------------------------------------------------------------------- prisms
-def box_faces(corners: np.ndarray, z0: np.ndarray, z1: np.ndarray, side_rgb: np.ndarray, top_rgb: np.ndarray,
-              classes: np.ndarray) -> FaceSet:
-    """Side and top faces of N vertical boxes: corners (N, 4, 2) counter-clockwise, z0/z1 (N,)."""
-    n = len(corners)
-    a, b = corners, np.roll(corners, -1, axis=1)
-    verts = np.empty((n, 5, 4, 3))
+def _box_mesh(corners: np.ndarray, z0: float, z1: float, side_rgb, top_rgb, cls: int):
+    """Side and top faces of one vertical box, corners (4, 2) counter-clockwise: (verts (5, 4, 3),
+    normals (5, 3), unshaded colours (5, 3), classes (5,))."""
+    a, b = corners, np.roll(corners, -1, axis=0)
+    verts = np.empty((5, 4, 3))
     for k, (xy, z) in enumerate(((a, z0), (b, z0), (b, z1), (a, z1))):
-        verts[:, :4, k, :2] = xy
-        verts[:, :4, k, 2] = z[:, None]
-    verts[:, 4, :, :2] = corners
-    verts[:, 4, :, 2] = z1[:, None]
+        verts[:4, k, :2], verts[:4, k, 2] = xy, z
+    verts[4, :, :2], verts[4, :, 2] = corners, z1
     edge = b - a
-    normals = np.zeros((n, 5, 3))
-    length = np.maximum(np.hypot(edge[..., 0], edge[..., 1]), 1e-9)
-    normals[:, :4, 0], normals[:, :4, 1] = edge[..., 1] / length, -edge[..., 0] / length
-    normals[:, 4, 2] = 1.0
-    base = np.empty((n, 5, 3))
-    base[:, :4] = side_rgb[:, None]
-    base[:, 4] = top_rgb
-    normals = normals.reshape(-1, 3)
-    return FaceSet.build(verts.reshape(-1, 4, 3), normals, shade(base.reshape(-1, 3), normals), np.repeat(classes, 5))
+    length = np.maximum(np.hypot(edge[:, 0], edge[:, 1]), 1e-9)
+    normals = np.zeros((5, 3))
+    normals[:4, 0], normals[:4, 1], normals[4, 2] = edge[:, 1] / length, -edge[:, 0] / length, 1.0
+    base = np.empty((5, 3))
+    base[:4], base[4] = side_rgb, top_rgb
+    return verts, normals, base, np.full(5, cls, np.uint8)
 
 
 def _ccw(footprint: np.ndarray) -> np.ndarray:
@@ -321,26 +331,74 @@ def lamp_faces(lamps: Lamps, strip_cls: np.ndarray) -> FaceSet:
 
 
 # ---------------------------------------------------------------------------------- actors
-def actor_faces(actors: Actors) -> FaceSet:
-    """Boxes of all actors: cars get a body and a glass cabin, other vehicles one box, pedestrians
-    an upright box of at least 0.3 x 0.4 m; classes CAR / PEDESTRIAN."""
-    if not len(actors):
-        return empty_faces()
-    kind = actors.kind
+@dataclass(frozen=True, eq=False)
+class _ActorMesh:
+    """One actor's faces in its own frame: centre at the origin, heading +x, z up from the ground contact."""
+
+    verts: np.ndarray  # (F, 4, 3)
+    normal: np.ndarray  # (F, 3)
+    base_rgb: np.ndarray  # (F, 3) unshaded
+    cls: np.ndarray  # (F,) uint8
+    centre: np.ndarray  # (F, 3)
+    radius: np.ndarray  # (F,)
+
+
+def actor_mesh(actor_id: str, kind: int, length: float, width: float, height: float) -> _ActorMesh:
+    """Cars: a body and a glass cabin; other vehicles: one box; pedestrians: an upright box of at
+    least 0.3 x 0.4 m.  Classes CAR / PEDESTRIAN; body colour from the id."""
     ped = kind == ActorKind.PEDESTRIAN
-    length = np.where(ped, np.maximum(actors.length, 0.3), actors.length)
-    width = np.where(ped, np.maximum(actors.width, 0.4), actors.width)
-    colours = np.where(ped[:, None], id_colours(actors.ids, CLOTHES), id_colours(actors.ids, CAR_COLOURS))
-    classes = np.where(ped, CameraClass.PEDESTRIAN, CameraClass.CAR)
+    if ped:
+        length, width = max(length, 0.3), max(width, 0.4)
+    colour = id_colour(actor_id, CLOTHES if ped else CAR_COLOURS)
+    cls = CameraClass.PEDESTRIAN if ped else CameraClass.CAR
     car = kind == ActorKind.CAR
-    body_top = actors.z + np.where(car, 0.55, 1.0) * actors.height
-    corners = box_corners(actors.xy, actors.yaw, length, width)
-    sets = [box_faces(corners, actors.z, body_top, colours, colours, classes)]
-    if car.any():
-        heading = np.stack([np.cos(actors.yaw[car]), np.sin(actors.yaw[car])], axis=1)
-        cab = box_corners(actors.xy[car] - 0.1 * length[car, None] * heading, actors.yaw[car],
-                          0.5 * length[car], 0.9 * width[car])
-        glass = np.tile(GLASS, (int(car.sum()), 1)).astype(float)
-        sets.append(box_faces(cab, body_top[car], actors.z[car] + actors.height[car], glass, colours[car],
-                              classes[car]))
-    return FaceSet.concat(sets)
+    body_top = (0.55 if car else 1.0) * height
+    parts = [_box_mesh(box_corners((0.0, 0.0), 0.0, length, width)[0], 0.0, body_top, colour, colour, cls)]
+    if car:
+        cab = box_corners((-0.1 * length, 0.0), 0.0, 0.5 * length, 0.9 * width)[0]
+        parts.append(_box_mesh(cab, body_top, height, np.array(GLASS, float), colour, cls))
+    verts, normal, base, classes = (np.concatenate(col) for col in zip(*parts))
+    centre = verts.mean(axis=1)
+    radius = np.linalg.norm(verts - centre[:, None], axis=2).max(axis=1)
+    return _ActorMesh(verts, normal, base, classes, centre, radius)
+
+
+class ActorMeshes:
+    """Actor faces for the cameras: each actor's mesh is built once (memoised by id and size)
+    and only posed per frame, a handful of array operations for all actors together."""
+
+    MAX_CACHED = 4096
+
+    def __init__(self):
+        self._meshes: dict[tuple, _ActorMesh] = {}
+
+    def _mesh(self, key: tuple) -> _ActorMesh:
+        mesh = self._meshes.get(key)
+        if mesh is None:
+            if len(self._meshes) >= self.MAX_CACHED:
+                self._meshes.clear()
+            mesh = self._meshes[key] = actor_mesh(*key)
+        return mesh
+
+    def faces(self, actors: Actors) -> FaceSet:
+        """World-frame faces of all actors (see :func:`actor_mesh`)."""
+        if not len(actors):
+            return empty_faces()
+        meshes = [self._mesh(key) for key in zip(actors.ids, actors.kind.tolist(), actors.length.tolist(),
+                                                 actors.width.tolist(), actors.height.tolist())]
+        counts = [len(m.cls) for m in meshes]
+        verts, normal, base, cls, centre, radius = (np.concatenate(col) for col in zip(
+            *((m.verts, m.normal, m.base_rgb, m.cls, m.centre, m.radius) for m in meshes)))
+        c, s = np.repeat(np.cos(actors.yaw), counts), np.repeat(np.sin(actors.yaw), counts)
+        offset = np.repeat(np.c_[actors.xy, actors.z], counts, axis=0)
+
+        def pose(p, c, s, offset):  # rotate about z by yaw, then translate
+            out = np.empty_like(p)
+            out[..., 0] = p[..., 0] * c - p[..., 1] * s + offset[..., 0]
+            out[..., 1] = p[..., 0] * s + p[..., 1] * c + offset[..., 1]
+            out[..., 2] = p[..., 2] + offset[..., 2]
+            return out
+
+        normal = pose(normal, c, s, np.zeros(3))
+        return FaceSet(pose(verts, c[:, None], s[:, None], offset[:, None]), normal, pose(centre, c, s, offset),
+                       radius, shade(base, normal), cls, True)

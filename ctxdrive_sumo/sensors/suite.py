@@ -67,7 +67,8 @@ class SensorSuite:
                 self._bev = BevStatic(self._raster, strips)
             if self._camera_outputs:
                 self._camera = build_camera_static(world, self._raster, strips)
-                self._views = {c: make_view(self.config.camera(c)) for c in self._camera_outputs}
+                self._views = {c: make_view(self.config.camera(c), self._raster.m_per_px)
+                               for c in self._camera_outputs}
 
     @property
     def raster(self) -> StaticRaster | None:
