@@ -6,8 +6,10 @@
 Prints the steps per second of (a) bare libsumo stepping the scenario and (b) the
 evaluator driving the expert with the monitor and no sensors, and their ratio
 (b / a); with ``--sensors`` also (c) the same closed loop rendering the BEV and the
-three cameras every tick, and the ratio c / b.  Runs alternate a/b/c/a/b/c... and
-the medians are compared, so slow phases of a shared machine hit every side.
+three cameras every tick, and the ratio c / b.  Runs alternate a/b/c/a/b/c...; each
+ratio is taken within one round (runs seconds apart see the same machine) and the
+median over the rounds is reported with its range, so slow phases of a shared machine
+hit both sides of a ratio.
 Targets: b / a >= 0.7 (issue 2), c / b >= 0.4 (issue 5).
 """
 
@@ -90,15 +92,21 @@ def main(argv=None) -> None:
         b.append(evaluator(scenario, world, plan, steps, scenario.seed))
         if args.sensors:
             c.append(evaluator(scenario, world, plan, steps, scenario.seed, make_sensors=with_sensors))
-    ma, mb = statistics.median(a), statistics.median(b)
-    print(f"scenario {scenario.name}, route {plan.route_id}, {steps} steps x {args.repeats}")
-    print(f"bare libsumo          : {ma:8.0f} steps/s  ({ma * scenario.step_length_s:5.1f}x real time)")
-    print(f"sumo-eval, expert     : {mb:8.0f} steps/s  ({mb * scenario.step_length_s:5.1f}x real time)")
-    print(f"ratio evaluator / bare: {mb / ma:8.2f}   (target >= 0.7)")
+    def rate(name, xs):
+        m = statistics.median(xs)
+        print(f"{name:22s}: {m:8.0f} steps/s  ({m * scenario.step_length_s:5.1f}x real time)")
+
+    def ratio(name, num, den, target):
+        r = [n / d for n, d in zip(num, den)]
+        print(f"{name:22s}: {statistics.median(r):8.2f}   (rounds {min(r):.2f}-{max(r):.2f}; target >= {target})")
+
+    print(f"scenario {scenario.name}, route {plan.route_id}, {steps} steps x {args.repeats} rounds")
+    rate("bare libsumo", a)
+    rate("sumo-eval, expert", b)
+    ratio("ratio evaluator / bare", b, a, 0.7)
     if c:
-        mc = statistics.median(c)
-        print(f"sumo-eval, + 4 sensors: {mc:8.0f} steps/s  ({mc * scenario.step_length_s:5.1f}x real time)")
-        print(f"ratio sensors on / off: {mc / mb:8.2f}   (target >= 0.4)")
+        rate("sumo-eval, + 4 sensors", c)
+        ratio("ratio sensors on / off", c, b, 0.4)
 
 
 if __name__ == "__main__":

@@ -215,6 +215,35 @@ def test_renders_are_deterministic_and_outputs_independent(straight_world, strai
     assert len({tuple(c) for c in a["rgb_front"][a["semantic_front"] == CameraClass.CAR][:, :]}) > 2
 
 
+def test_render_does_not_depend_on_what_was_rendered_before(straight_world):
+    """The static near-face memo and the actor-mesh cache change no pixel: a suite that first
+    rendered other frames (the ego 8 m back, other actors) matches a fresh one."""
+    rows = [actor("c1", ActorKind.CAR, 115.0, -4.8, 0.3), actor("p", ActorKind.PEDESTRIAN, 108.0, -7.4)]
+    snap = snapshot(ego(100.0, -4.8, 0.05), rows)
+    used = SensorSuite(straight_world, ALL, NO_CACHE)
+    used.render(snapshot(ego(92.0, -4.8), [actor("c1", ActorKind.CAR, 130.0, -1.6, 3.1)]))
+    used.render(snapshot(ego(96.0, -4.8), rows[1:]))
+    fresh, again = SensorSuite(straight_world, ALL, NO_CACHE).render(snap), used.render(snap)
+    for name in ALL:
+        assert np.array_equal(fresh[name], again[name]), name
+
+
+def test_far_ground_rows_sample_coarser_mip_levels():
+    from ctxdrive_sumo.sensors.camera import MAX_MIP_LEVEL, make_view
+
+    view = make_view(FRONT, texture_m_per_px=0.1)
+    bands = [(a, b, level) for a, b, level, _ in view.bands]
+    assert bands[0][0] == view.ground_v0 and bands[-1][1] == FRONT.crop_height_px  # every ground row, once
+    assert all(b0 == a1 for (_, b0, _), (a1, _, _) in zip(bands, bands[1:]))
+    levels = [level for _, _, level in bands]
+    assert levels == sorted(levels, reverse=True) and levels[0] == MAX_MIP_LEVEL and levels[-1] == 0
+    # a row samples level L where one pixel covers at least 2**L texels across: depth / f >= 0.1 * 2**L
+    for a, b, level in bands:
+        footprint = view.ground_depth[a:b] / F
+        assert level == 0 or np.all(footprint >= 0.1 * 2 ** level - 1e-9)
+        assert level == MAX_MIP_LEVEL or np.all(footprint < 0.1 * 2 ** (level + 1))
+
+
 def test_camera_config_checks():
     with pytest.raises(ValueError):
         CameraConfig("x", 0.0, fov_deg=180.0)
