@@ -122,7 +122,6 @@ class FaceGrid:
         d = np.hypot(*(self.faces.centre[idx, :2] - xy).T) - self.faces.radius[idx]
         return take_faces(self.faces, np.sort(idx[d < radius_m]))
 
-
     def near_cached(self, xy, radius_m: float, slack_m: float = 10.0) -> FaceSet:
         """A superset of ``near(xy, radius_m)``: the memoised faces near a point within ``slack_m``."""
         x, y = float(xy[0]), float(xy[1])

@@ -8,8 +8,8 @@ from east.  Time is the integer ``tick``; seconds are derived.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from functools import cached_property
 from enum import IntEnum
+from functools import cached_property
 from typing import Mapping
 
 import numpy as np
