@@ -86,6 +86,7 @@ def main(argv=None) -> None:
     cv2.setNumThreads(1)
     names = ("bev", "rgb_left", "rgb_front", "rgb_right")
     with_sensors = lambda w: SensorSuite(w, names)  # noqa: E731
+    bare(scenario, steps, scenario.seed)  # warm-up: the first SUMO start of a process is slower
     a, b, c = [], [], []
     for _ in range(args.repeats):
         a.append(bare(scenario, steps, scenario.seed))

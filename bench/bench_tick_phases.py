@@ -1,0 +1,82 @@
+"""Where one closed-loop tick spends its time, measured inside the loop (prints; never a test).
+
+    python bench/bench_tick_phases.py scenarios/town05_long.sumocfg [--sensors] [--seconds 120]
+
+Wraps the runner's phases (snapshot, sensors, observation, agent, monitor, contact,
+bicycle, moveToXY, SUMO step) with wall-clock counters and prints milliseconds per
+tick, next to a bare-SUMO run of the same length.  Inside the loop every phase is
+slower than on its own: each one evicts the others' data from the CPU caches, and the
+SUMO step pays most for that, so compare phases here, not in isolated micro-benchmarks.
+"""
+
+from __future__ import annotations
+
+import argparse
+import collections
+import sys
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+import bench_evaluator  # noqa: E402
+import ctxdrive_sumo.runner as runner  # noqa: E402
+from ctxdrive_sumo.agents.expert import ExpertAgent  # noqa: E402
+from ctxdrive_sumo.contact import ContactModel  # noqa: E402
+from ctxdrive_sumo.monitor import Monitor  # noqa: E402
+from ctxdrive_sumo.routes import plan_route  # noqa: E402
+from ctxdrive_sumo.scenario import load_scenario  # noqa: E402
+from ctxdrive_sumo.sensors.suite import SensorSuite  # noqa: E402
+from ctxdrive_sumo.sim.session import SumoSession  # noqa: E402
+from ctxdrive_sumo.world.map import load_world  # noqa: E402
+
+PHASES = [  # (owner, attribute, label)
+    (SumoSession, "snapshot", "snapshot"), (SensorSuite, "render", "sensors"), (runner, "build_observation", "obs"),
+    (ExpertAgent, "run_step", "expert"), (Monitor, "update", "monitor"), (ContactModel, "resolve", "contact"),
+    (runner, "step_bicycle", "bicycle"), (SumoSession, "apply_ego", "moveToXY"), (SumoSession, "step", "SUMO step"),
+]
+
+
+def timed(seconds: collections.Counter):
+    """Replace each phase by a wrapper that adds its wall time to ``seconds[label]``."""
+    for owner, attr, label in PHASES:
+        inner = getattr(owner, attr)
+
+        def wrapper(*args, _inner=inner, _label=label, **kwargs):
+            t0 = time.perf_counter()
+            try:
+                return _inner(*args, **kwargs)
+            finally:
+                seconds[_label] += time.perf_counter() - t0
+
+        setattr(owner, attr, wrapper)
+
+
+def main(argv=None) -> None:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("scenario", type=Path)
+    p.add_argument("--route-id", help="route to drive (default: the first)")
+    p.add_argument("--seconds", type=float, default=120.0, help="simulated seconds")
+    p.add_argument("--sensors", action="store_true", help="render the BEV and the three cameras every tick")
+    args = p.parse_args(argv)
+    scenario = load_scenario(args.scenario)
+    world = load_world(scenario.net_path, scenario.additional_files)
+    spec = next(s for s in scenario.read_routes() if args.route_id in (None, s.route_id))
+    plan = plan_route(world, spec)
+    steps = int(round(args.seconds / scenario.step_length_s))
+    names = ("bev", "rgb_left", "rgb_front", "rgb_right")
+    make_sensors = (lambda w: SensorSuite(w, names)) if args.sensors else None  # noqa: E731
+    bench_evaluator.bare(scenario, steps, scenario.seed)  # warm-up: the first SUMO start of a process is slower
+    bare = bench_evaluator.bare(scenario, steps, scenario.seed)
+    seconds: collections.Counter = collections.Counter()
+    timed(seconds)
+    rate = bench_evaluator.evaluator(scenario, world, plan, steps, scenario.seed, make_sensors)
+    print(f"scenario {scenario.name}, route {plan.route_id}, {steps} ticks{', 4 sensors' if args.sensors else ''}")
+    print(f"{'bare SUMO step':12s} {1e3 / bare:7.3f} ms")
+    print(f"{'whole tick':12s} {1e3 / rate:7.3f} ms")
+    for label, s in seconds.most_common():
+        print(f"  {label:10s} {1e3 * s / steps:7.3f} ms")
+
+
+if __name__ == "__main__":
+    main()
