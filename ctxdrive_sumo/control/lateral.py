@@ -43,13 +43,12 @@ class PathTracker:
 
     def __init__(self, xy: np.ndarray, s_m: np.ndarray, spec: EgoVehicleSpec,
                  config: PursuitConfig = PursuitConfig()):
-        self.xy = np.asarray(xy, dtype=np.float64)
-        self.s = np.asarray(s_m, dtype=np.float64)
+        self.xy = np.asarray(xy, dtype=np.float64)  # for the vectorised fallback search
         d = np.diff(self.xy, axis=0)
         seg_yaw = np.unwrap(np.arctan2(d[:, 1], d[:, 0]))
-        self.yaw = np.concatenate([seg_yaw, seg_yaw[-1:]])  # direction of the segment starting at each point
+        yaw = np.concatenate([seg_yaw, seg_yaw[-1:]])  # direction of the segment starting at each point
         self._x, self._y = self.xy[:, 0].tolist(), self.xy[:, 1].tolist()
-        self._sl, self._yawl = self.s.tolist(), self.yaw.tolist()
+        self._sl, self._yawl = np.asarray(s_m, dtype=np.float64).tolist(), yaw.tolist()
         self.spec, self.config = spec, config
         self.index = 0
 

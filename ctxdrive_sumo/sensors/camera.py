@@ -102,7 +102,6 @@ class CameraView:
     xn: np.ndarray  # (W,) normalised x of each column
     yn: np.ndarray  # (H,) normalised y of each row
     ground_depth: np.ndarray  # (H,) float64 depth of the ground per row (inf where sky)
-    fog: np.ndarray  # (H,) float64 ground haze factor per row in [0, 1]
     background: np.ndarray  # (H, W, 3) uint8 sky gradient; haze at and below the horizon
     bands: tuple[tuple[int, int, int, np.ndarray], ...]  # (row0, row1, mip level, K shifted up by row0)
     frustum: np.ndarray  # (4, 3) unit inward normals of the side planes (through the camera centre)
@@ -138,8 +137,7 @@ def make_view(cfg: CameraConfig, texture_m_per_px: float) -> CameraView:
     fog_rows = slice(int(hazy[0]), int(hazy[-1]) + 1) if len(hazy) else slice(0, 0)
     fog_alpha = fog[v0:][fog_rows][:, None, None]
     depth_image = np.repeat(np.minimum(depth, cfg.max_depth_m).astype(np.float32)[:, None], w, axis=1)
-    return CameraView(cfg, horizon_v, v0, xn, yn, depth, fog, background, bands, frustum, fog_rows, fog_alpha,
-                      depth_image)
+    return CameraView(cfg, horizon_v, v0, xn, yn, depth, background, bands, frustum, fog_rows, fog_alpha, depth_image)
 
 
 @dataclass(frozen=True, eq=False)
@@ -147,22 +145,20 @@ class CameraStatic:
     """Per-network inputs of the cameras."""
 
     raster: StaticRaster
-    textures: tuple[tuple[np.ndarray, np.ndarray], ...]  # ground texture mip levels (see texture_pyramid)
+    textures: tuple[tuple[np.ndarray, np.ndarray], ...]  # ground texture mip levels (see texture_pyramid);
+    # level 0 shares the raster's pixel grid
     strips: LightStrips
     quads: FaceGrid  # obstacle sides, traffic-light structures
     caps: FaceGrid  # obstacle tops (non-convex polygons)
     lamps: Lamps
-    world_from_raster: np.ndarray  # (3, 3) raster pixel (u, v, 1) -> world (x, y, 1)
     actors: ActorMeshes  # memoised actor meshes (results never depend on what is cached)
 
 
 def build_camera_static(world: WorldMap, raster: StaticRaster, strips: LightStrips) -> CameraStatic:
     sides, tops = obstacle_faces(world.obstacles)
     structures, lamps = light_structures(strips)
-    world_from_px = raster.world_from_px_matrix()
-    return CameraStatic(raster, texture_pyramid(ground_texture(raster), world_from_px), strips,
-                        FaceGrid(FaceSet.concat([sides, structures])), FaceGrid(tops), lamps, world_from_px,
-                        ActorMeshes())
+    return CameraStatic(raster, texture_pyramid(ground_texture(raster), raster.world_from_px_matrix()), strips,
+                        FaceGrid(FaceSet.concat([sides, structures])), FaceGrid(tops), lamps, ActorMeshes())
 
 
 @dataclass(frozen=True, eq=False)

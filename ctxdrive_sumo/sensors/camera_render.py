@@ -150,9 +150,8 @@ def _ground(static: CameraStatic, view: CameraView, pose: CameraPose, ground_z: 
             a = view.fog_alpha
             hazy[:] = (hazy * (1.0 - a) + HAZE * a).astype(np.uint8)
     if "semantic" in outputs:
-        roi = np.array([[1.0, 0.0, 0.0], [0.0, 1.0, -v0], [0.0, 0.0, 1.0]]) @ cfg.intrinsics @ plane @ \
-            static.world_from_raster
-        cv2.warpPerspective(static.raster.classes, roi, (w, h - v0), dst=out["semantic"][v0:],
+        k = view.bands[0][3]  # the first band starts at ground_v0; level 0 is on the raster's pixel grid
+        cv2.warpPerspective(static.raster.classes, k @ plane @ static.textures[0][1], (w, h - v0), dst=out["semantic"][v0:],
                             flags=cv2.INTER_NEAREST, borderMode=cv2.BORDER_CONSTANT, borderValue=0)
     return out
 
@@ -214,13 +213,11 @@ def frame_faces(static: CameraStatic, snapshot: WorldSnapshot, far_m: float) -> 
     return [convex, [(static.caps.near_cached(ego.xy, far_m), 0.0)]]
 
 
-def render_view(static: CameraStatic, view: CameraView, snapshot: WorldSnapshot,
+def render_view(static: CameraStatic, view: CameraView, pose: CameraPose, ground_z: float,
                 candidates: Sequence[_Candidates], outputs: frozenset[str]) -> dict[str, np.ndarray]:
-    """Render one camera: {'rgb': (H, W, 3) uint8, 'semantic': (H, W) uint8, 'depth': (H, W) float32 m},
-    only the requested keys; ``candidates`` come from :func:`_precull` at this camera's position."""
-    ego = snapshot.ego
-    pose = camera_pose(view.cfg, ego.xy, ego.z, ego.yaw)
-    out = _ground(static, view, pose, ego.z, outputs)
+    """Render one camera at ``pose``: {'rgb': (H, W, 3) uint8, 'semantic': (H, W) uint8, 'depth': (H, W)
+    float32 m}, only the requested keys; ``candidates`` come from :func:`_precull` at the pose's position."""
+    out = _ground(static, view, pose, ground_z, outputs)
     with_planes = "depth" in outputs
     draws = [d for c in candidates if (d := _collect(c, pose, view, with_planes)) is not None]
     _paint(out, draws, view)
@@ -240,9 +237,9 @@ def render_cameras(static: CameraStatic, views: Mapping[str, CameraView], snapsh
     images = {}
     for name, kinds in outputs.items():
         cfg = views[name].cfg
+        pose = camera_pose(cfg, ego.xy, ego.z, ego.yaw)
         key = (*cfg.mount_m.tolist(), cfg.far_m)
         if key not in shared:  # cameras mounted at one point share the distance and back-face culls
-            pos = camera_pose(cfg, ego.xy, ego.z, ego.yaw).pos
-            shared[key] = [c for g in groups if (c := _precull(g, pos, cfg.far_m)) is not None]
-        images[name] = render_view(static, views[name], snapshot, shared[key], frozenset(kinds))
+            shared[key] = [c for g in groups if (c := _precull(g, pose.pos, cfg.far_m)) is not None]
+        images[name] = render_view(static, views[name], pose, ego.z, shared[key], frozenset(kinds))
     return images

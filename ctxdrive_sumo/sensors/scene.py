@@ -390,14 +390,16 @@ class ActorMeshes:
             *((m.verts, m.normal, m.base_rgb, m.cls, m.centre, m.radius) for m in meshes)))
         c, s = np.repeat(np.cos(actors.yaw), counts), np.repeat(np.sin(actors.yaw), counts)
         offset = np.repeat(np.c_[actors.xy, actors.z], counts, axis=0)
+        normal = _yaw_then_shift(normal, c, s, np.zeros(3))
+        return FaceSet(_yaw_then_shift(verts, c[:, None], s[:, None], offset[:, None]), normal,
+                       _yaw_then_shift(centre, c, s, offset), radius, shade(base, normal), cls, True)
 
-        def pose(p, c, s, offset):  # rotate about z by yaw, then translate
-            out = np.empty_like(p)
-            out[..., 0] = p[..., 0] * c - p[..., 1] * s + offset[..., 0]
-            out[..., 1] = p[..., 0] * s + p[..., 1] * c + offset[..., 1]
-            out[..., 2] = p[..., 2] + offset[..., 2]
-            return out
 
-        normal = pose(normal, c, s, np.zeros(3))
-        return FaceSet(pose(verts, c[:, None], s[:, None], offset[:, None]), normal, pose(centre, c, s, offset),
-                       radius, shade(base, normal), cls, True)
+def _yaw_then_shift(p: np.ndarray, c, s, offset) -> np.ndarray:
+    """Points (..., 3) rotated about z by the angle with cosine ``c`` and sine ``s``, then shifted by
+    ``offset`` (all broadcasting against p[..., 0])."""
+    out = np.empty_like(p)
+    out[..., 0] = p[..., 0] * c - p[..., 1] * s + offset[..., 0]
+    out[..., 1] = p[..., 0] * s + p[..., 1] * c + offset[..., 1]
+    out[..., 2] = p[..., 2] + offset[..., 2]
+    return out
