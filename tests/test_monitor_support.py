@@ -14,7 +14,8 @@ import shapely
 from ctxdrive_sumo.frames import box_corners
 from ctxdrive_sumo.monitor import Monitor, protocol_config
 from ctxdrive_sumo.monitor.geometry import (
-    box_polygon_overlap, boxes_overlap, last_passed_index, nearest_in_window, points_in_polygon, segments_cross,
+    Polyline, box_polygon_overlap, boxes_overlap, last_passed_index, nearest_in_window, points_in_polygon,
+    segments_cross,
 )
 from ctxdrive_sumo.routes import RouteSpec, plan_route
 from ctxdrive_sumo.sim.snapshot import ActorKind, Actors, EgoState, WorldSnapshot
@@ -88,6 +89,26 @@ def test_boxes_overlap_matches_shapely_on_random_boxes():
     want = np.array([ego_poly.intersection(shapely.Polygon(c)).area > 1e-9 for c in others])
     assert got.sum() > 100 and (~got).sum() > 100  # both outcomes are exercised
     assert np.array_equal(got, want)
+
+
+def test_polyline_projection_matches_shapely_and_its_lower_bound_holds():
+    rng = np.random.default_rng(1)
+    xy = np.cumsum(rng.uniform(-3, 3, size=(12, 2)), axis=0)
+    s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(xy, axis=0).T))])  # 2-D arc length
+    line, ref = Polyline(xy[:, 0], xy[:, 1], s), shapely.LineString(xy)
+    for p in rng.uniform(xy.min(axis=0) - 5, xy.max(axis=0) + 5, size=(300, 2)):
+        s_p, dist, k = line.project(*p)
+        assert dist == pytest.approx(ref.distance(shapely.Point(p)), abs=1e-9)
+        assert s[k] - 1e-9 <= s_p <= s[k + 1] + 1e-9
+        foot = ref.interpolate(s_p)  # the foot at that arc length is at that distance
+        assert math.hypot(foot.x - p[0], foot.y - p[1]) == pytest.approx(dist, abs=1e-6)
+        assert line.distance_lower_bound(*p) <= dist + 1e-12
+    assert line.heading(0) == pytest.approx(math.atan2(*(xy[1] - xy[0])[::-1]))
+    # a point equally near two segments goes to the first
+    corner = Polyline([0.0, 10.0, 10.0], [0.0, 0.0, 10.0], [0.0, 10.0, 20.0])
+    assert corner.project(11.0, -1.0)[2] == 0
+    with pytest.raises(ValueError):
+        Polyline([0.0], [0.0], [0.0])
 
 
 def test_obb_touching_and_gap():

@@ -33,11 +33,13 @@ import numpy as np
 from ctxdrive_sumo.agents.api import Agent, AgentRoute, Observation
 from ctxdrive_sumo.control import Control
 from ctxdrive_sumo.control.lateral import PathTracker, PursuitConfig
-from ctxdrive_sumo.sim.dynamics import EgoVehicleSpec
+from ctxdrive_sumo.monitor.geometry import Polyline
 from ctxdrive_sumo.routes.plan import RoadOption
+from ctxdrive_sumo.sim.dynamics import EgoVehicleSpec
 from ctxdrive_sumo.sim.snapshot import ActorKind, WorldSnapshot
 
 _RED = frozenset("rRu")
+_PEDESTRIAN = int(ActorKind.PEDESTRIAN)  # a plain int: comparing numpy scalars with an IntEnum is slow
 _YELLOW = frozenset("yY")
 
 
@@ -73,19 +75,14 @@ class ExpertConfig:
             raise ValueError("ExpertConfig speeds, accelerations and steps must be positive")
 
 
-def _segment_project(points: np.ndarray, poly: np.ndarray, poly_s: np.ndarray):
-    """Project points (P, 2) onto a polyline (M, 2) with arc lengths (M,): returns (s (P,), dist (P,))."""
-    a, b = poly[:-1], poly[1:]
-    ab = b - a
-    denom = np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-12)
-    ap = points[:, None, :] - a[None, :, :]
-    t = np.clip(np.einsum("pij,ij->pi", ap, ab) / denom, 0.0, 1.0)
-    closest = a[None] + t[..., None] * ab[None]
-    d2 = np.sum((points[:, None, :] - closest) ** 2, axis=-1)
-    j = np.argmin(d2, axis=1)
-    rows = np.arange(len(points))
-    s = poly_s[j] + t[rows, j] * np.sqrt(denom[j])
-    return s, np.sqrt(d2[rows, j])
+def _interp(x: float, xp: list[float], fp: list[float]) -> float:
+    """``np.interp`` for one point (same arithmetic, so the same result bit for bit)."""
+    j = bisect.bisect_right(xp, x) - 1
+    if j < 0:
+        return fp[0]
+    if j >= len(xp) - 1 or xp[j] == x:
+        return fp[j]
+    return (fp[j + 1] - fp[j]) / (xp[j + 1] - xp[j]) * (x - xp[j]) + fp[j]
 
 
 class ExpertAgent(Agent):
@@ -113,7 +110,7 @@ class ExpertAgent(Agent):
         speed = np.where(internal, np.minimum(speed, cfg.junction_speed_mps), speed)
         curvature = self._curvature(plan.yaw, plan.s_m)
         self._v_limit = np.minimum(speed, np.sqrt(cfg.max_lat_accel_mps2 / np.maximum(curvature, 1e-4)))
-        self._v_limit2 = self._v_limit ** 2
+        self._v_limit2 = (self._v_limit ** 2).tolist()
         self._s_list = self._s.tolist()
         # junction entries: (s of the stop line, link, index into plan.links)
         self._entries = [(float(plan.s_m[i]), link) for i, link in zip(plan.link_start_index, plan.links)]
@@ -126,7 +123,8 @@ class ExpertAgent(Agent):
         starts = np.flatnonzero(change & ~np.r_[False, change[:-1]])
         ends = np.flatnonzero(change & ~np.r_[change[1:], False])
         self._changes = [(float(plan.s_m[a]), float(plan.s_m[b]), plan.lane_ids[a]) for a, b in zip(starts, ends)]
-        self._yaw_unwrapped = np.unwrap(plan.yaw)
+        self._x_list, self._y_list = self._xy[:, 0].tolist(), self._xy[:, 1].tolist()
+        self._yaw_list = np.unwrap(plan.yaw).tolist()
         self._hazard_v: float | None = None
         self._stop_timer = 0.0
         self._wait_time = 0.0
@@ -181,12 +179,13 @@ class ExpertAgent(Agent):
         b = self.config.comfort_decel_mps2
         i0 = self._tracker.index
         i1 = max(i0 + 1, bisect.bisect_left(self._s_list, s_ego + v * v / (2 * b) + 10.0))
-        d = self._s[i0:i1] - s_ego
-        d -= v * self.config.preview_s
-        np.maximum(d, 0.0, out=d)
-        d *= 2 * b
-        d += self._v_limit2[i0:i1]
-        return math.sqrt(float(d.min()))
+        lead, b2, best = v * self.config.preview_s, 2 * b, math.inf
+        for s, v2 in zip(self._s_list[i0:i1], self._v_limit2[i0:i1]):
+            d = s - s_ego - lead
+            d = (d * b2 if d > 0.0 else 0.0) + v2
+            if d < best:
+                best = d
+        return math.sqrt(best)
 
     def _stop_speed(self, distance_m: float) -> float:
         """Speed now from which the front stops within ``distance_m`` at comfortable braking,
@@ -266,9 +265,9 @@ class ExpertAgent(Agent):
                 return self._stop_speed(s_line - cfg.stop_margin_m - s_front), key  # a foe is inside
             length = world.lanes[foe.from_lane].length_m
             for i in lanes.get(foe.from_lane, ()):
-                if actors.kind[i] == ActorKind.PEDESTRIAN:  # a pedestrian on a shared lane is no junction foe
+                if actors.boxes[i][9] == _PEDESTRIAN:  # a pedestrian on a shared lane is no junction foe
                     continue
-                dist, speed = length - float(actors.lane_pos[i]), float(actors.speed[i])
+                dist, speed = length - float(actors.lane_pos[i]), actors.boxes[i][8]
                 if speed < 0.5 and dist > 3.0:
                     continue  # waiting at its line (light, sign, or for us)
                 if dist / max(speed, 0.5) < t_clear + cfg.yield_window_s:
@@ -285,17 +284,18 @@ class ExpertAgent(Agent):
             return math.inf, None
         s0, s1, lane = self._changes[j]
         actors, ego, cfg = snap.actors, snap.ego, self.config
-        idx = [i for i, lid in enumerate(actors.lane_ids) if lid == lane and actors.kind[i] != ActorKind.PEDESTRIAN]
+        idx = [i for i, lid in enumerate(actors.lane_ids) if lid == lane and actors.boxes[i][9] != _PEDESTRIAN]
         if not idx:
             return math.inf, None
-        lo = int(np.searchsorted(self._s, s_ego - 40.0))
-        hi = int(np.searchsorted(self._s, s1 + 20.0)) + 1
+        lo = bisect.bisect_left(self._s_list, s_ego - 40.0)
+        hi = bisect.bisect_left(self._s_list, s1 + 20.0) + 1
         if hi - lo < 2:
             return math.inf, None
-        s_a, _ = _segment_project(actors.xy[idx], self._xy[lo:hi], self._s[lo:hi])
-        i0, i1 = np.searchsorted(self._s, [s0, s1])
+        poly = Polyline(self._x_list[lo:hi], self._y_list[lo:hi], self._s_list[lo:hi])
+        i0, i1 = bisect.bisect_left(self._s_list, s0), bisect.bisect_left(self._s_list, s1)
         v_change = min(v, float(np.min(self._v_limit[i0:max(i1, i0 + 1)])))  # it may slow down while changing
-        for i, sa in zip(idx, s_a):
+        for i in idx:
+            sa, _, _ = poly.project(float(actors.xy[i, 0]), float(actors.xy[i, 1]))
             half = 0.5 * (ego.length + actors.length[i]) + cfg.gap_m
             ahead, v_a = sa - s_ego, float(actors.speed[i])
             beside = -half < ahead < half + max(0.0, v - v_a) * cfg.lane_change_gap_s
@@ -311,62 +311,57 @@ class ExpertAgent(Agent):
             return math.inf
         reach = max(25.0, v * cfg.hazard_horizon_s + v * v / (2 * cfg.comfort_decel_mps2) + 10.0)
         i0 = self._tracker.index
-        i1 = min(len(self._s), int(np.searchsorted(self._s, s_ego + reach)) + 1)
+        i1 = min(len(self._s_list), bisect.bisect_left(self._s_list, s_ego + reach) + 1)
         if i1 - i0 < 2:
             return math.inf
-        step = slice(i0, i1, 2) if i1 - i0 > 4 else slice(i0, i1)  # ~2 m spacing is plenty
-        poly, poly_s = self._xy[step], self._s[step]
-        lo, hi = poly.min(axis=0) - 12.0, poly.max(axis=0) + 12.0  # coarse box around the corridor
-        near = np.all((actors.xy > lo) & (actors.xy < hi), axis=1)
-        if not near.any():
-            return math.inf
-        idx = np.flatnonzero(near)
-        times = np.arange(0.0, cfg.hazard_horizon_s + 1e-9, cfg.hazard_step_s)
-        heading = np.stack([np.cos(actors.yaw[idx]), np.sin(actors.yaw[idx])], axis=-1)
-        pts = actors.xy[idx][:, None, :] + actors.speed[idx][:, None, None] * times[None, :, None] * heading[:, None]
-        s, dist = _segment_project(pts.reshape(-1, 2), poly, poly_s)
-        s, dist = s.reshape(len(idx), len(times)), dist.reshape(len(idx), len(times))
-        path_yaw = np.interp(s, self._s, self._yaw_unwrapped)
-        rel = actors.yaw[idx][:, None] - path_yaw
-        half_len = 0.5 * actors.length[idx][:, None]
-        half_wid = 0.5 * actors.width[idx][:, None]
-        lateral_extent = np.abs(np.sin(rel)) * half_len + np.abs(np.cos(rel)) * half_wid
-        along_extent = np.abs(np.cos(rel)) * half_len + np.abs(np.sin(rel)) * half_wid
-        inside = (dist < 0.5 * ego.width + lateral_extent + cfg.lateral_margin_m) & (s > s_front - 0.5) & \
-            (s < poly_s[-1] - 1e-6)
-        limit = self._pedestrian_caution(actors.kind[idx], s, dist, s_front, 0.5 * ego.width)
-        for a, row in enumerate(inside):
-            if not row.any():
+        step = 2 if i1 - i0 > 4 else 1  # ~2 m spacing is plenty
+        xs, ys = self._x_list[i0:i1:step], self._y_list[i0:i1:step]
+        poly = None  # built for the first actor that needs it
+        x_lo, x_hi, y_lo, y_hi = min(xs) - 12.0, max(xs) + 12.0, min(ys) - 12.0, max(ys) + 12.0  # coarse box
+        horizon, n_times = cfg.hazard_horizon_s, math.ceil((cfg.hazard_horizon_s + 1e-9) / cfg.hazard_step_s)
+        half_ego = 0.5 * ego.width
+        limit = ped_s = math.inf  # ped_s: nearest pedestrian (forecast) near the corridor ahead
+        for x, y, yaw, length, width, _, _, radius, speed, kind in actors.boxes:
+            if not (x_lo < x < x_hi and y_lo < y < y_hi):
                 continue
-            k = int(np.argmax(row))
-            gap = s[a, k] - along_extent[a, k] - s_front - cfg.gap_m
-            v_par = float(actors.speed[idx[a]] * math.cos(rel[a, 0]))
-            if k == 0:
-                if v_par > 0.5 and abs(math.cos(rel[a, 0])) > 0.7:  # a leader: keep a time gap
-                    limit = min(limit, math.sqrt(max(0.0, v_par * v_par + 2 * cfg.comfort_decel_mps2 *
-                                                     (gap - cfg.time_headway_s * v))))
-                else:
+            is_ped = kind == _PEDESTRIAN
+            hx, hy = math.cos(yaw), math.sin(yaw)
+            poly = poly or Polyline(xs, ys, self._s_list[i0:i1:step])
+            # exact skip: no forecast point (all within half the travel of its midpoint) comes near the corridor
+            travel = speed * horizon
+            near_m = half_ego + max(radius + cfg.lateral_margin_m, cfg.pedestrian_caution_m if is_ped else 0.0)
+            if poly.distance_lower_bound(x + 0.5 * travel * hx, y + 0.5 * travel * hy) - 0.5 * travel > near_m + 1e-6:
+                continue
+            half_len, half_wid, decided = 0.5 * length, 0.5 * width, False
+            for k in range(n_times):
+                t = k * cfg.hazard_step_s
+                s, dist, _ = poly.project(x + speed * t * hx, y + speed * t * hy)
+                rel = yaw - _interp(s, self._s_list, self._yaw_list)
+                if is_ped and dist < half_ego + cfg.pedestrian_caution_m and s > s_front - 1.0:
+                    ped_s = min(ped_s, s)
+                c, sn = abs(math.cos(rel)), abs(math.sin(rel))
+                if decided or not (dist < half_ego + (sn * half_len + c * half_wid) + cfg.lateral_margin_m
+                                   and s_front - 0.5 < s < poly.s[-1] - 1e-6):
+                    continue
+                decided = True  # the first forecast inside the corridor decides
+                along = c * half_len + sn * half_wid
+                gap = s - along - s_front - cfg.gap_m
+                if k == 0:
+                    v_par = speed * math.cos(rel)
+                    if v_par > 0.5 and c > 0.7:  # a leader: keep a time gap
+                        limit = min(limit, math.sqrt(max(0.0, v_par * v_par + 2 * cfg.comfort_decel_mps2 *
+                                                         (gap - cfg.time_headway_s * v))))
+                    else:
+                        limit = min(limit, self._stop_speed(gap))
+                elif max(0.0, s - along - s_front) / max(v, 1.0) > t - 1.5:  # it gets there before the ego
                     limit = min(limit, self._stop_speed(gap))
-                continue
-            t_arrive = max(0.0, s[a, k] - along_extent[a, k] - s_front) / max(v, 1.0)
-            if t_arrive > times[k] - 1.5:
-                limit = min(limit, self._stop_speed(gap))
+                if not is_ped:
+                    break  # pedestrians go on feeding ped_s
+        if ped_s < math.inf:  # pedestrians change their mind faster than a car can stop
+            b = cfg.comfort_decel_mps2
+            limit = min(limit, math.sqrt(cfg.pedestrian_caution_mps ** 2 +
+                                         2 * b * max(0.0, (ped_s - s_front) - self._v_now * cfg.preview_s)))
         return limit
-
-    def _pedestrian_caution(self, kind: np.ndarray, s: np.ndarray, dist: np.ndarray, s_front: float,
-                            half_width_m: float) -> float:
-        """Slow to ``pedestrian_caution_mps`` where a pedestrian is (or is forecast) near the corridor
-        ahead: pedestrians change their mind faster than a car can stop."""
-        cfg = self.config
-        ped = kind == ActorKind.PEDESTRIAN
-        if not ped.any():
-            return math.inf
-        near = (dist[ped] < half_width_m + cfg.pedestrian_caution_m) & (s[ped] > s_front - 1.0)
-        if not near.any():
-            return math.inf
-        d = float(np.min(s[ped][near])) - s_front
-        b = cfg.comfort_decel_mps2
-        return math.sqrt(cfg.pedestrian_caution_mps ** 2 + 2 * b * max(0.0, d - self._v_now * cfg.preview_s))
 
     def _longitudinal(self, target: float, v: float, steer: float) -> Control:
         cfg, spec = self.config, self.config.spec

@@ -106,14 +106,53 @@ def box_polygon_overlap(corners: np.ndarray, polygon: np.ndarray) -> bool:
     return bool((np.abs(local) < half).all(axis=1).any())
 
 
-def point_segment_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Distance from point p (2,) to segments a-b (S, 2): returns (distance (S,), t (S,) in [0, 1])."""
-    ab = b - a
-    len2 = np.einsum("sd,sd->s", ab, ab)
-    t = np.einsum("sd,sd->s", p - a, ab) / np.where(len2 > 0, len2, 1.0)
-    t = np.clip(t, 0.0, 1.0)
-    foot = a + t[:, None] * ab
-    return np.hypot(*(p - foot).T), t
+class Polyline:
+    """A polyline (>= 2 vertices) with the arc length at each vertex, in plain floats: the
+    per-tick kernels project a handful of points on a few dozen segments, where numpy's
+    per-call overhead would cost more than the arithmetic.
+
+    Args:
+        xs, ys: vertex coordinates, m.  s: arc length at each vertex (any monotone measure,
+            e.g. the 3-D length of a route); a projection interpolates it along the segment.
+    """
+
+    __slots__ = ("xs", "ys", "s", "segments", "max_segment_m")
+
+    def __init__(self, xs, ys, s):
+        self.xs, self.ys, self.s = list(xs), list(ys), list(s)
+        if not len(self.xs) == len(self.ys) == len(self.s) >= 2:
+            raise ValueError("a Polyline needs >= 2 vertices with one arc length each")
+        self.segments = []  # (ax, ay, abx, aby, |ab|^2 (>= 1e-12), s at a, s at b - s at a)
+        for k in range(len(self.xs) - 1):
+            abx, aby = self.xs[k + 1] - self.xs[k], self.ys[k + 1] - self.ys[k]
+            self.segments.append((self.xs[k], self.ys[k], abx, aby, max(abx * abx + aby * aby, 1e-12),
+                                  self.s[k], self.s[k + 1] - self.s[k]))
+        self.max_segment_m = math.sqrt(max(seg[4] for seg in self.segments))
+
+    def project(self, px: float, py: float) -> tuple[float, float, int]:
+        """(arc length, distance, segment index) of the polyline point nearest (px, py); ties go
+        to the first segment."""
+        best_d2, best_k, best_t = math.inf, 0, 0.0
+        for k, (ax, ay, abx, aby, len2, _, _) in enumerate(self.segments):
+            t = ((px - ax) * abx + (py - ay) * aby) / len2
+            t = 0.0 if t < 0.0 else (1.0 if t > 1.0 else t)  # clip, without two builtin calls per segment
+            dx, dy = px - (ax + t * abx), py - (ay + t * aby)
+            d2 = dx * dx + dy * dy
+            if d2 < best_d2:
+                best_d2, best_k, best_t = d2, k, t
+        seg = self.segments[best_k]
+        return seg[5] + best_t * seg[6], math.sqrt(best_d2), best_k
+
+    def heading(self, k: int) -> float:
+        """Direction of segment ``k``, rad CCW from east."""
+        seg = self.segments[k]
+        return math.atan2(seg[3], seg[2])
+
+    def distance_lower_bound(self, px: float, py: float) -> float:
+        """A lower bound on the distance from (px, py) to the polyline: to the nearest vertex,
+        less half the longest segment (cheaper than :meth:`project`)."""
+        d2 = min((x - px) ** 2 + (y - py) ** 2 for x, y in zip(self.xs, self.ys))
+        return math.sqrt(d2) - 0.5 * self.max_segment_m
 
 
 def last_passed_index(ego_xy, points_xy, forward, start: int, stop: int) -> int:

@@ -90,15 +90,16 @@ class Actors:
                    signals=frozen_array(signals, np.int32))
 
     @cached_property
-    def boxes(self) -> list[tuple[float, ...]]:
-        """Per actor (x, y, yaw, length, width, z, height, half diagonal) in plain floats, computed
-        once per snapshot for the per-tick geometry kernels (collision, contact), which loop
-        over a handful of actors where numpy's per-call overhead would dominate."""
+    def boxes(self) -> list[tuple]:
+        """Per actor (x, y, yaw, length, width, z, height, half diagonal, speed, kind) as Python
+        floats (kind an int), computed once per snapshot for the per-tick kernels (collision,
+        contact, the expert), which loop over a handful of actors where numpy's per-call
+        overhead would dominate."""
         if not self.ids:
             return []
         cols = np.stack([self.xy[:, 0], self.xy[:, 1], self.yaw, self.length, self.width, self.z, self.height,
-                         0.5 * np.hypot(self.length, self.width)])
-        return [tuple(row) for row in cols.T.tolist()]
+                         0.5 * np.hypot(self.length, self.width), self.speed])
+        return [(*row, kind) for row, kind in zip(cols.T.tolist(), self.kind.tolist())]
 
     @property
     def is_pedestrian(self) -> np.ndarray:

@@ -47,7 +47,7 @@ def actor_contacts(ego: EgoState, actors: Actors) -> list[int]:
     ex, ey, z0, z1 = float(ego.xy[0]), float(ego.xy[1]), ego.z, ego.z + ego.height
     r_ego = 0.5 * math.hypot(ego.length, ego.width)
     box, hits = None, []
-    for i, (x, y, yaw, length, width, z, height, radius) in enumerate(actors.boxes):
+    for i, (x, y, yaw, length, width, z, height, radius, _, _) in enumerate(actors.boxes):
         dx, dy, reach = x - ex, y - ey, r_ego + radius
         d2 = dx * dx + dy * dy
         if d2 >= reach * reach or z > z1 or z0 > z + height:

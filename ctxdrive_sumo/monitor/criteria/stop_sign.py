@@ -27,7 +27,7 @@ import numpy as np
 from ctxdrive_sumo.monitor.criteria.base import Criterion, RouteContext, register
 from ctxdrive_sumo.monitor.criteria.traffic_light import lane_end_frame
 from ctxdrive_sumo.monitor.events import Event, EventType, stop_message
-from ctxdrive_sumo.monitor.geometry import point_segment_distance
+from ctxdrive_sumo.monitor.geometry import Polyline
 from ctxdrive_sumo.monitor.lane_index import point_grid
 from ctxdrive_sumo.sim.snapshot import WorldSnapshot
 
@@ -37,23 +37,12 @@ LEAVE_MARGIN_M = 5.0
 LEAVE_LATERAL_M = 2.0
 
 
-def project_on_polyline(p: np.ndarray, pts: np.ndarray, cum: np.ndarray) -> tuple[float, float, float]:
-    """Project point p (2,) on a polyline pts (n, 2) with cumulative lengths cum (n,).
-
-    Returns (arc length at the foot, distance to the line, segment direction rad).
-    """
-    dist, t = point_segment_distance(p, pts[:-1], pts[1:])
-    j = int(np.argmin(dist))
-    seg = pts[j + 1] - pts[j]
-    return float(cum[j] + t[j] * (cum[j + 1] - cum[j])), float(dist[j]), math.atan2(seg[1], seg[0])
-
-
 class StopApproaches:
     """The stop-controlled lanes near a route: polylines, ends, widths, stop ids."""
 
     def __init__(self, ctx: RouteContext):
         world = ctx.world
-        self.lane_ids, self.stop_ids, self.pts, self.cum = [], [], [], []
+        self.lane_ids, self.stop_ids, self.lines = [], [], []
         ends, dirs, widths = [], [], []
         for lane_id, links in world.links_from.items():
             stops = [lk for lk in links if lk.is_stop]
@@ -66,14 +55,15 @@ class StopApproaches:
             pts = lane.shape[:, :2]
             self.lane_ids.append(lane_id)
             self.stop_ids.append(f"{stops[0].junction_id}@{lane.edge_id}")
-            self.pts.append(pts)
-            self.cum.append(np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(pts, axis=0).T))]))
+            cum = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(pts, axis=0).T))])
+            self.lines.append(Polyline(pts[:, 0].tolist(), pts[:, 1].tolist(), cum.tolist()))
             ends.append(end), dirs.append(direction), widths.append(lane.width_m)
         self.ends = np.array(ends, dtype=np.float64).reshape(-1, 2)
         self.dirs = np.array(dirs, dtype=np.float64).reshape(-1, 2)
         self.widths = np.array(widths, dtype=np.float64)
         self.grid = point_grid(self.ends, ctx.config.stop_approach_m + LEAVE_MARGIN_M + 10.0)
         self._ends = [tuple(e) for e in self.ends.tolist()]
+        self._dirs = [tuple(d) for d in self.dirs.tolist()]
 
     def near(self, xy: np.ndarray, radius_m: float) -> list[int]:
         """Stop lanes whose end lies within ``radius_m`` of ``xy`` (radius <= the grid's)."""
@@ -83,12 +73,14 @@ class StopApproaches:
 
     def locate(self, m: int, xy: np.ndarray) -> tuple[float, float, float]:
         """(distance to the stop line along the lane, distance to the centre line, lane direction rad)."""
-        s, lateral, yaw = project_on_polyline(xy, self.pts[m], self.cum[m])
-        return float(self.cum[m][-1] - s), lateral, yaw
+        line = self.lines[m]
+        s, lateral, k = line.project(float(xy[0]), float(xy[1]))
+        return line.s[-1] - s, lateral, line.heading(k)
 
     def past_line(self, m: int, xy: np.ndarray) -> bool:
         """The point lies beyond the lane end, along the lane's final direction."""
-        return float((xy - self.ends[m]) @ self.dirs[m]) > 0.0
+        (ex, ey), (dx, dy) = self._ends[m], self._dirs[m]
+        return (float(xy[0]) - ex) * dx + (float(xy[1]) - ey) * dy > 0.0
 
 
 @register
