@@ -3,24 +3,30 @@
     python bench/bench_evaluator.py scenarios/town05_long.sumocfg --route-id 16 --seconds 120
     python bench/bench_evaluator.py scenarios/town05_long.sumocfg --sensors   # + the four sensors
 
-Prints the steps per second of (a) bare libsumo stepping the scenario and (b) the
-evaluator driving the expert with the monitor and no sensors, and their ratio
-(b / a); with ``--sensors`` also (c) the same closed loop rendering the BEV and the
-three cameras every tick, and the ratio c / b.  Runs alternate a/b/c/a/b/c...; each
-ratio is taken within one round (runs seconds apart see the same machine) and the
-median over the rounds is reported with its range, so slow phases of a shared machine
-hit both sides of a ratio.
+Measures the steps per second of (a) bare libsumo stepping the scenario and (b) the
+evaluator driving the expert with the monitor and no sensors, and their ratio b / a;
+with ``--sensors`` also (c) the same closed loop rendering the BEV and the three
+cameras every tick, and the ratio c / b.
+
+Each configuration runs in its own process (libsumo holds one simulation per process),
+and a coordinator runs them in lock step, ``--chunk`` ticks at a time: a, b, c, a, b, c,
+...  Only one of them runs at any moment, and the chunks compared cover the same
+simulated seconds, a fraction of a second apart, so the drift of a shared machine (its
+speed wanders by a third within a minute) hits both sides of every ratio.  Set-up (SUMO
+start, map, sensors) is excluded on every side.  ``--repeats`` runs the whole thing again
+with fresh processes; the ratios printed are of the totals over all runs, with the range
+of the runs' own ratios.
 Targets: b / a >= 0.7 (issue 2), c / b >= 0.4 (issue 5).
 """
 
 from __future__ import annotations
 
 import argparse
-import statistics
+import multiprocessing
 import time
 from pathlib import Path
 
-import cv2
+import numpy as np
 
 from ctxdrive_sumo.agents.expert import ExpertAgent
 from ctxdrive_sumo.hooks import Callback, RouteStart, RunInfo
@@ -33,81 +39,118 @@ from ctxdrive_sumo.sim.dynamics import EgoVehicleSpec
 from ctxdrive_sumo.sim.session import SessionConfig, SumoSession
 from ctxdrive_sumo.world.map import load_world
 
-
-def bare(scenario, steps: int, seed: int) -> float:
-    """Steps per second of bare libsumo on the scenario."""
-    with SumoSession(scenario, SessionConfig(seed=seed), EgoVehicleSpec()) as session:
-        t0 = time.perf_counter()
-        session.run_bare(steps)
-        return steps / (time.perf_counter() - t0)
+SENSORS = ("bev", "rgb_left", "rgb_front", "rgb_right")
+SETUP_STEPS = 2  # the runner steps SUMO twice before its first tick (background insertion, the ego)
 
 
-class _Clock(Callback):
-    """Wall time of the first and the last tick: the loop's rate without the per-route set-up."""
-
-    def __init__(self):
-        self.first = self.last = None
-        self.ticks = 0
-
-    def on_step(self, step) -> None:
-        now = time.perf_counter()
-        self.first = now if self.first is None else self.first
-        self.last, self.ticks = now, self.ticks + 1
-
-
-def evaluator(scenario, world, plan, steps: int, seed: int, make_sensors=None) -> float:
-    """Ticks per second of the closed loop (expert, monitor; sensors if given), set-up excluded
-    as it is for the bare baseline (SUMO start, monitor and sensor set-up happen once per route)."""
+def drive(scenario, route_id: str | None, ticks: int, callback: Callback, sensors: bool = False) -> None:
+    """Drive the expert (with the monitor; the four sensors if asked) for ``ticks`` ticks on
+    the route, calling ``callback`` as the CLI calls its hooks."""
+    world = load_world(scenario.net_path, scenario.additional_files)
+    spec = next(s for s in scenario.read_routes() if route_id in (None, s.route_id))
+    plan = plan_route(world, spec)
     monitor = Monitor(world, plan, protocol_config("leaderboard-1.0"), scenario.step_length_s)
-    run = RunInfo(scenario.name, scenario.cfg_path, Path("."), "expert", seed, "leaderboard-1.0",
+    run = RunInfo(scenario.name, scenario.cfg_path, Path("."), "expert", scenario.seed, "leaderboard-1.0",
                   (plan.route_id,), 1)
     route = RouteStart(run, plan.route_id, 0, 0, plan, world, monitor.timeout_s)
-    agent = ExpertAgent()
-    suite = make_sensors(world) if make_sensors else None
-    clock = _Clock()
-    run_episode(scenario, world, route, agent, monitor, suite, (clock,), EpisodeConfig(max_ticks=steps), seed)
-    return (clock.ticks - 1) / (clock.last - clock.first)
+    suite = SensorSuite(world, SENSORS) if sensors else None
+    run_episode(scenario, world, route, ExpertAgent(), monitor, suite, (callback,), EpisodeConfig(max_ticks=ticks),
+                scenario.seed)
+
+
+class _Lockstep(Callback):
+    """Reports the wall time of every ``chunk`` ticks to the coordinator, and waits for its go."""
+
+    def __init__(self, conn, chunk: int):
+        self.conn, self.chunk, self.ticks, self.t0 = conn, chunk, 0, 0.0
+
+    def on_step(self, step) -> None:
+        if self.ticks % self.chunk == 0:  # a chunk boundary: report (or say ready), then wait for the go
+            self.conn.send(time.perf_counter() - self.t0 if self.ticks else "ready")
+            self.conn.recv()
+            self.t0 = time.perf_counter()
+        self.ticks += 1
+
+
+def _worker(kind: str, cfg_path: str, route_id: str | None, chunks: int, chunk: int, conn) -> None:
+    """One configuration ('bare', 'expert' or 'sensors'), run ``chunk`` ticks per go."""
+    import cv2  # noqa: PLC0415 - the sensors' OpenCV calls on one core, as bench_sensors measures them
+
+    cv2.setNumThreads(1)
+    scenario = load_scenario(Path(cfg_path))
+    if kind == "bare":
+        with SumoSession(scenario, SessionConfig(seed=scenario.seed), EgoVehicleSpec()) as session:
+            session.run_bare(SETUP_STEPS)
+            conn.send("ready")
+            for _ in range(chunks):
+                conn.recv()
+                t0 = time.perf_counter()
+                session.run_bare(chunk)
+                conn.send(time.perf_counter() - t0)
+    else:
+        drive(scenario, route_id, chunks * chunk, _Lockstep(conn, chunk), sensors=kind == "sensors")
+    while conn.poll(None):  # the route ended early: answer every further go with None
+        conn.recv()
+        conn.send(None)
+
+
+def lockstep(kinds: list[str], cfg_path: Path, route_id: str | None, chunks: int, chunk: int) -> dict[str, list]:
+    """Seconds per chunk of each configuration, run in lock step (see the module docstring)."""
+    mp = multiprocessing.get_context("spawn")
+    procs, conns = [], {}
+    for kind in kinds:
+        here, there = mp.Pipe()
+        proc = mp.Process(target=_worker, args=(kind, str(cfg_path), route_id, chunks, chunk, there), daemon=True)
+        proc.start()
+        procs.append(proc)
+        conns[kind] = here
+    for kind in kinds:
+        if conns[kind].recv() != "ready":
+            raise RuntimeError(f"the {kind} worker failed to start")
+    seconds: dict[str, list] = {kind: [] for kind in kinds}
+    for _ in range(chunks):
+        for kind in kinds:
+            conns[kind].send("go")
+            seconds[kind].append(conns[kind].recv())
+        if any(s[-1] is None for s in seconds.values()):
+            raise RuntimeError("the route ended before the measurement did: use a longer route or fewer --seconds")
+    for proc in procs:
+        proc.kill()
+    return seconds
 
 
 def main(argv=None) -> None:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("scenario", type=Path)
     p.add_argument("--route-id", help="route to drive (default: the first)")
-    p.add_argument("--seconds", type=float, default=120.0, help="simulated seconds per measurement")
-    p.add_argument("--repeats", type=int, default=3)
+    p.add_argument("--seconds", type=float, default=120.0, help="simulated seconds measured")
+    p.add_argument("--chunk", type=int, default=200, help="ticks each configuration runs per turn")
+    p.add_argument("--repeats", type=int, default=3, help="lock-step runs, each with fresh processes, pooled")
     p.add_argument("--sensors", action="store_true", help="also run with the BEV and the three cameras on")
     args = p.parse_args(argv)
     scenario = load_scenario(args.scenario)
-    world = load_world(scenario.net_path, scenario.additional_files)
-    specs = scenario.read_routes()
-    spec = next(s for s in specs if args.route_id in (None, s.route_id))
-    plan = plan_route(world, spec)
-    steps = int(round(args.seconds / scenario.step_length_s))
-    cv2.setNumThreads(1)
-    names = ("bev", "rgb_left", "rgb_front", "rgb_right")
-    with_sensors = lambda w: SensorSuite(w, names)  # noqa: E731
-    bare(scenario, steps, scenario.seed)  # warm-up: the first SUMO start of a process is slower
-    a, b, c = [], [], []
-    for _ in range(args.repeats):
-        a.append(bare(scenario, steps, scenario.seed))
-        b.append(evaluator(scenario, world, plan, steps, scenario.seed))
-        if args.sensors:
-            c.append(evaluator(scenario, world, plan, steps, scenario.seed, make_sensors=with_sensors))
-    def rate(name, xs):
-        m = statistics.median(xs)
-        print(f"{name:22s}: {m:8.0f} steps/s  ({m * scenario.step_length_s:5.1f}x real time)")
+    chunks = max(1, int(round(args.seconds / scenario.step_length_s / args.chunk)))
+    kinds = ["bare", "expert"] + (["sensors"] if args.sensors else [])
+    runs = [lockstep(kinds, args.scenario, args.route_id, chunks, args.chunk) for _ in range(args.repeats)]
+    seconds = {k: np.array([sum(run[k]) for run in runs]) for k in kinds}  # per repeat
+    steps = chunks * args.chunk
+
+    def rate(name, kind):
+        r = steps * args.repeats / seconds[kind].sum()
+        print(f"{name:24s}: {r:8.0f} steps/s  ({r * scenario.step_length_s:5.1f}x real time)")
 
     def ratio(name, num, den, target):
-        r = [n / d for n, d in zip(num, den)]
-        print(f"{name:22s}: {statistics.median(r):8.2f}   (rounds {min(r):.2f}-{max(r):.2f}; target >= {target})")
+        per_run = seconds[den] / seconds[num]
+        print(f"{name:24s}: {seconds[den].sum() / seconds[num].sum():8.2f}   "
+              f"(runs {per_run.min():.2f}-{per_run.max():.2f}; target >= {target})")
 
-    print(f"scenario {scenario.name}, route {plan.route_id}, {steps} steps x {args.repeats} rounds")
-    rate("bare libsumo", a)
-    rate("sumo-eval, expert", b)
-    ratio("ratio evaluator / bare", b, a, 0.7)
-    if c:
-        rate("sumo-eval, + 4 sensors", c)
-        ratio("ratio sensors on / off", c, b, 0.4)
+    print(f"scenario {scenario.name}, {args.repeats} runs of {steps} steps in chunks of {args.chunk}, in lock step")
+    rate("bare libsumo", "bare")
+    rate("sumo-eval, expert", "expert")
+    ratio("ratio evaluator / bare", "expert", "bare", 0.7)
+    if args.sensors:
+        rate("sumo-eval, + 4 sensors", "sensors")
+        ratio("ratio sensors on / off", "sensors", "expert", 0.4)
 
 
 if __name__ == "__main__":

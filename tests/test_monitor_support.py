@@ -191,4 +191,4 @@ def test_box_grid_finds_every_box_within_its_margin():
     for p in rng.uniform(-110, 120, size=(500, 2)):
         gap = np.maximum(np.maximum(lo - p, p - hi), 0.0)
         within = set(np.flatnonzero(np.hypot(gap[:, 0], gap[:, 1]) <= 8.0).tolist())
-        assert within <= set(grid.query(p).tolist())
+        assert within <= set(grid.query(p))

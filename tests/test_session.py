@@ -10,8 +10,8 @@ import pytest
 from ctxdrive_sumo.control import Control
 from ctxdrive_sumo.routes import plan_route
 from ctxdrive_sumo.scenario import load_scenario
-from ctxdrive_sumo.sim.dynamics import EgoVehicleSpec, step_bicycle
-from ctxdrive_sumo.sim.session import SessionConfig, SumoSession
+from ctxdrive_sumo.sim.dynamics import EgoDynamicsState, EgoVehicleSpec, step_bicycle
+from ctxdrive_sumo.sim.session import LIGHT_MARGIN_M, SessionConfig, SumoSession
 from ctxdrive_sumo.sim.snapshot import ActorKind
 from ctxdrive_sumo.world.map import load_world
 from tests import nets
@@ -74,3 +74,34 @@ def test_snapshot_conventions(follow_scenario):
     car = snap.actors.ids.index("follower")
     assert math.cos(snap.actors.yaw[car]) > 0.99  # eastbound
     assert not snap.actors.xy.flags.writeable  # frozen arrays
+
+
+def test_snapshot_has_every_light_near_the_ego_and_drops_far_ones(grid_net, tmp_path):
+    """Lights are subscribed by distance: every light with a stop line within light_radius_m of
+    the ego is in each snapshot, lights far beyond it are not."""
+    cfg = nets.write_scenario(tmp_path, "lights", grid_net, {"r": [(4.8, 40, 0), (60, 145.2, 0), (220, 145.2, 0)]})
+    scenario = load_scenario(cfg)
+    world = load_world(scenario.net_path)
+    stops: dict[str, list] = {}
+    for link in world.links:
+        if link.tls_id:
+            stops.setdefault(link.tls_id, []).append(world.lanes[link.from_lane].shape[-1, :2])
+    assert len(stops) >= 2
+    radius = 40.0
+    plan = plan_route(world, scenario.read_routes()[0])
+    with SumoSession(scenario, SessionConfig(seed=0, light_radius_m=radius), EgoVehicleSpec()) as session:
+        session.step()
+        ego = session.spawn_ego(plan)
+        session.step()
+        dropped = 0
+        for tick, i in enumerate(range(0, len(plan), 5)):  # teleport along the route, 5 m a tick
+            snap = session.snapshot(tick, ego, Control())
+            dist = {tls: min(np.hypot(*(np.array(pts) - snap.ego.xy).T)) for tls, pts in stops.items()}
+            assert {t for t, d in dist.items() if d <= radius} <= snap.tls_states.keys()
+            assert all(dist[t] <= radius + 2 * LIGHT_MARGIN_M for t in snap.tls_states)
+            dropped += len(stops) - len(snap.tls_states)
+            x, y, _ = plan.xyz[i]
+            ego = EgoDynamicsState(x=float(x), y=float(y), yaw=float(plan.yaw[i]))
+            session.apply_ego(ego)
+            session.step()
+    assert dropped > 0  # far lights were left out

@@ -114,6 +114,7 @@ class ExpertAgent(Agent):
         self._s_list = self._s.tolist()
         # junction entries: (s of the stop line, link, index into plan.links)
         self._entries = [(float(plan.s_m[i]), link) for i, link in zip(plan.link_start_index, plan.links)]
+        self._entry_s = [s for s, _ in self._entries]  # ascending: the plan meets its junctions in order
         self._exits = [float(plan.s_m[min(len(plan.s_m) - 1, i + self._link_len(plan, k))])
                        for k, i in enumerate(plan.link_start_index)]
         self._foes = [self._foe_links(world, link) for link in plan.links]
@@ -123,6 +124,7 @@ class ExpertAgent(Agent):
         starts = np.flatnonzero(change & ~np.r_[False, change[:-1]])
         ends = np.flatnonzero(change & ~np.r_[change[1:], False])
         self._changes = [(float(plan.s_m[a]), float(plan.s_m[b]), plan.lane_ids[a]) for a, b in zip(starts, ends)]
+        self._change_s = [s0 for s0, _, _ in self._changes]
         self._x_list, self._y_list = self._xy[:, 0].tolist(), self._xy[:, 1].tolist()
         self._yaw_list = np.unwrap(plan.yaw).tolist()
         self._hazard_v: float | None = None
@@ -197,9 +199,8 @@ class ExpertAgent(Agent):
 
     def _light_and_stop_speed(self, snap: WorldSnapshot, s_front: float, v: float) -> float:
         cfg = self.config
-        for k, (s_line, link) in enumerate(self._entries):
-            if s_line < s_front - 0.5:
-                continue  # already past this stop line: committed
+        first = bisect.bisect_left(self._entry_s, s_front - 0.5)  # the stop lines passed are committed
+        for k, (s_line, link) in enumerate(self._entries[first:], start=first):
             if s_line - s_front > 80.0:
                 break
             dist = s_line - cfg.stop_margin_m - s_front
@@ -244,9 +245,9 @@ class ExpertAgent(Agent):
     def _yield_speed(self, snap: WorldSnapshot, s_front: float, v: float) -> float:
         """Stop before the next junction while a foe with priority approaches or is inside it."""
         cfg = self.config
-        k = next((k for k, (s, _) in enumerate(self._entries) if s >= s_front - 0.5), None)
+        k = bisect.bisect_left(self._entry_s, s_front - 0.5)  # the next junction
         key = ("junction", k)
-        if k is None or key in self._given_up or self._entries[k][0] - s_front > 50.0:
+        if k == len(self._entries) or key in self._given_up or self._entries[k][0] - s_front > 50.0:
             return math.inf, None
         s_line, link = self._entries[k]
         foes = [(f, y) for f, y in self._foes[k] if self._ego_yields(snap, link, f, y)]
@@ -278,9 +279,9 @@ class ExpertAgent(Agent):
         """Wait before a planned lane change while a vehicle is beside the ego in the target lane,
         or closes in on it from behind there within ``lane_change_gap_s``; once begun, a change
         is driven through (stopping half-way would block both lanes)."""
-        j = next((j for j, (s0, _, _) in enumerate(self._changes) if s_front < s0 - 0.5), None)
+        j = bisect.bisect_right(self._change_s, s_front + 0.5)  # the next change not yet begun
         key = ("lane_change", j)  # a change already begun is finished, never halted half-way
-        if j is None or key in self._given_up or self._changes[j][0] - s_front > 40.0:
+        if j == len(self._changes) or key in self._given_up or self._changes[j][0] - s_front > 40.0:
             return math.inf, None
         s0, s1, lane = self._changes[j]
         actors, ego, cfg = snap.actors, snap.ego, self.config

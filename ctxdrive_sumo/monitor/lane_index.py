@@ -143,7 +143,8 @@ class LaneIndex:
 
 class BoxGrid:
     """Axis-aligned boxes bucketed on a grid: a query returns every box that may lie within
-    ``margin_m`` of the query point, with one dict lookup.
+    ``margin_m`` of the query point, with one dict lookup, as a tuple of Python ints (the
+    callers loop over a few candidates in plain Python).
 
     Args:
         lo, hi: (M, 2) box corners (min, max), world frame, m.  A point is a box with lo == hi.
@@ -162,14 +163,13 @@ class BoxGrid:
             for i in range(first[m, 0], last[m, 0] + 1):
                 for j in range(first[m, 1], last[m, 1] + 1):
                     cells.setdefault((i, j), []).append(m)
-        self._cells = {k: np.asarray(v, dtype=np.int64) for k, v in cells.items()}
-        self._empty = np.zeros(0, dtype=np.int64)
+        self._cells = {k: tuple(v) for k, v in cells.items()}
+        self._ox, self._oy = (float(v) for v in self.origin)
 
-    def query(self, xy) -> np.ndarray:
+    def query(self, xy) -> tuple[int, ...]:
         """Indices of the boxes that may lie within the margin of ``xy`` (2,) (a superset)."""
-        key = (math.floor((float(xy[0]) - self.origin[0]) / self.cell_m),
-               math.floor((float(xy[1]) - self.origin[1]) / self.cell_m))
-        return self._cells.get(key, self._empty)
+        key = (math.floor((float(xy[0]) - self._ox) / self.cell_m), math.floor((float(xy[1]) - self._oy) / self.cell_m))
+        return self._cells.get(key, ())
 
 
 def point_grid(points: np.ndarray, radius_m: float, cell_m: float = 10.0) -> BoxGrid:

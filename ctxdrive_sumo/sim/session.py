@@ -5,7 +5,7 @@ seed, inserts the ego as a SUMO vehicle of a dedicated type (so background
 traffic sees and follows it), moves it every tick with ``moveToXY(keepRoute=2)``
 from the ego dynamics, and turns each tick into a frozen
 :class:`~ctxdrive_sumo.sim.snapshot.WorldSnapshot` from subscriptions (a context
-subscription around the ego for vehicles and persons, one per traffic light),
+subscription around the ego for vehicles and persons, one per traffic light near it),
 never by polling actors one by one.
 """
 
@@ -30,6 +30,10 @@ from ctxdrive_sumo.sim.snapshot import Actors, ActorKind, EgoState, WorldSnapsho
 EGO_ID = "ego"
 EGO_TYPE = "ctxdrive_ego"
 EGO_ROUTE = "ctxdrive_ego_route"
+#: The lights subscribed are those with a stop line within ``light_radius_m`` plus this margin of
+#: where the ego was when the set was last chosen; it is chosen again once the ego is farther than
+#: the margin from there, so every light within ``light_radius_m`` of the ego is always subscribed.
+LIGHT_MARGIN_M = 30.0
 #: moveToXY looks for a lane within this distance of the ego (SUMO's default, 100 m, is slow
 #: on big nets); farther off the road the ego is placed off-network (lane ''), route kept.
 MATCH_THRESHOLD_M = 5.0
@@ -49,16 +53,19 @@ class SessionConfig:
         seed: SUMO's random seed (overrides the sumocfg's).
         gui: run sumo-gui through traci instead of libsumo, camera following the ego.
         context_radius_m: actors within this distance of the ego are in the snapshot.
+        light_radius_m: traffic lights with a stop line within this distance of the ego are in the
+            snapshot (a few more may be); at least the cameras' far plane (100 m), which lights lamps.
         clear_start_m: background vehicles closer than this to the ego's start are removed.
     """
 
     seed: int = 0
     gui: bool = False
     context_radius_m: float = 60.0
+    light_radius_m: float = 120.0
     clear_start_m: float = 6.0
 
     def __post_init__(self):
-        if self.context_radius_m <= 0 or self.clear_start_m < 0:
+        if self.context_radius_m <= 0 or self.light_radius_m <= 0 or self.clear_start_m < 0:
             raise ValueError("SessionConfig radii must be positive")
 
 
@@ -109,8 +116,9 @@ class SumoSession:
         C = api.constants if hasattr(api, "constants") else api
         self._C = C
         self._tls_var = C.TL_RED_YELLOW_GREEN_STATE
-        for tls in api.trafficlight.getIDList():
-            api.trafficlight.subscribe(tls, [C.TL_RED_YELLOW_GREEN_STATE])
+        self._lights: set[str] = set()  # subscribed traffic lights
+        self._lights_at: tuple[float, float] | None = None  # the ego position they were chosen for
+        self._light_stops: list[tuple[str, list[tuple[float, float]]]] = []  # per light, its stop lines
 
     def close(self) -> None:
         if self._api is not None:
@@ -138,6 +146,9 @@ class SumoSession:
             api.vehicletype.setColor(EGO_TYPE, (230, 30, 30, 255))
             api.vehicletype.setShapeClass(EGO_TYPE, "passenger/sedan")
         api.route.add(EGO_ROUTE, list(plan.edges))
+        self._light_stops = [(tls, [tuple(api.lane.getShape(lane)[-1][:2])
+                                    for lane in sorted(set(api.trafficlight.getControlledLanes(tls)))])
+                             for tls in api.trafficlight.getIDList()]
         x, y, _ = plan.xyz[0]
         yaw = float(plan.yaw[0])
         self._clear_start(x, y)
@@ -178,6 +189,20 @@ class SumoSession:
                                    keepRoute=2, matchThreshold=MATCH_THRESHOLD_M)
         if self.config.gui:
             self._api.vehicle.setSpeed(EGO_ID, max(0.0, state.speed_mps))
+        at = self._lights_at
+        if at is None or (state.x - at[0]) ** 2 + (state.y - at[1]) ** 2 > LIGHT_MARGIN_M ** 2:
+            self._choose_lights(state.x, state.y)
+
+    def _choose_lights(self, x: float, y: float) -> None:
+        """Subscribe to the lights near (x, y) (see :data:`LIGHT_MARGIN_M`), before the step that
+        fills their results, and drop the others: SUMO then reports only lights that can matter."""
+        r2 = (self.config.light_radius_m + LIGHT_MARGIN_M) ** 2
+        near = {tls for tls, stops in self._light_stops if any((sx - x) ** 2 + (sy - y) ** 2 <= r2 for sx, sy in stops)}
+        for tls in sorted(self._lights - near):
+            self._api.trafficlight.unsubscribe(tls)
+        for tls in sorted(near - self._lights):
+            self._api.trafficlight.subscribe(tls, [self._tls_var])
+        self._lights, self._lights_at = near, (x, y)
 
     def step(self) -> None:
         try:

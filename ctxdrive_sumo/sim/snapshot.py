@@ -7,6 +7,7 @@ from east.  Time is the integer ``tick``; seconds are derived.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from enum import IntEnum
 from functools import cached_property
@@ -85,16 +86,21 @@ class Actors:
             return _NO_ACTORS
         ids, type_ids, kind, x, y, z, yaw, speed, length, width, height, lane_ids, lane_pos, signals = zip(*rows)
         f = frozen_array((x, y, z, yaw, speed, length, width, height, lane_pos), np.float64)
-        return cls(ids=ids, type_ids=type_ids, kind=frozen_array(kind, np.int8), xy=f[:2].T, z=f[2], yaw=f[3],
-                   speed=f[4], length=f[5], width=f[6], height=f[7], lane_ids=lane_ids, lane_pos=f[8],
-                   signals=frozen_array(signals, np.int32))
+        actors = cls(ids=ids, type_ids=type_ids, kind=frozen_array(kind, np.int8), xy=f[:2].T, z=f[2], yaw=f[3],
+                     speed=f[4], length=f[5], width=f[6], height=f[7], lane_ids=lane_ids, lane_pos=f[8],
+                     signals=frozen_array(signals, np.int32))
+        # fill the cached ``boxes`` from the rows at hand (as floats, the arrays' values exactly)
+        actors.__dict__["boxes"] = [
+            (float(r[3]), float(r[4]), float(r[6]), float(r[8]), float(r[9]), float(r[5]), float(r[10]),
+             0.5 * math.hypot(r[8], r[9]), float(r[7]), int(r[2])) for r in rows]
+        return actors
 
     @cached_property
     def boxes(self) -> list[tuple]:
         """Per actor (x, y, yaw, length, width, z, height, half diagonal, speed, kind) as Python
-        floats (kind an int), computed once per snapshot for the per-tick kernels (collision,
-        contact, the expert), which loop over a handful of actors where numpy's per-call
-        overhead would dominate."""
+        floats (kind an int), once per snapshot (:meth:`from_rows` fills it from its rows) for
+        the per-tick kernels (collision, contact, the expert), which loop over a handful of
+        actors where numpy's per-call overhead would dominate."""
         if not self.ids:
             return []
         cols = np.stack([self.xy[:, 0], self.xy[:, 1], self.yaw, self.length, self.width, self.z, self.height,
@@ -148,8 +154,9 @@ class WorldSnapshot:
         step_length_s: seconds per tick (0.05).
         ego: the ego state.
         actors: vehicles, bicycles and persons near the ego (within the context radius).
-        tls_states: traffic-light id -> SUMO link-state string (one char per link index:
-            'r' red, 'y' yellow, 'G'/'g' green, 's' stop sign, 'o'/'O' off, 'u' red-yellow).
+        tls_states: traffic-light id -> SUMO link-state string, for the lights near the ego (at least
+            those with a stop line within ``SessionConfig.light_radius_m``).  One char per link
+            index: 'r' red, 'y' yellow, 'G'/'g' green, 's' stop sign, 'o'/'O' off, 'u' red-yellow.
     """
 
     tick: int

@@ -80,7 +80,7 @@ class ObstacleSet:
         """Indices of obstacles the ego box overlaps (exact polygon test after a bounds prefilter)."""
         x, y = float(ego.xy[0]), float(ego.xy[1])
         cand = self.grid.query((x, y))
-        if cand.size == 0:
+        if not cand:
             return []
         r = 0.5 * math.hypot(ego.length, ego.width)
         if r > OBSTACLE_QUERY_MARGIN_M:
@@ -91,7 +91,7 @@ class ObstacleSet:
         ex = 0.5 * (ego.length * c + ego.width * s)
         ey = 0.5 * (ego.length * s + ego.width * c)
         hits, corners = [], None
-        for i in cand.tolist():
+        for i in cand:
             lox, loy, hix, hiy, zlo, zhi = self._bounds[i]
             if hix <= x - ex or lox >= x + ex or hiy <= y - ey or loy >= y + ey or zhi < z0 or zlo > z1:
                 continue

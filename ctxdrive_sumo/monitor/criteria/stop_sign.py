@@ -68,7 +68,7 @@ class StopApproaches:
     def near(self, xy: np.ndarray, radius_m: float) -> list[int]:
         """Stop lanes whose end lies within ``radius_m`` of ``xy`` (radius <= the grid's)."""
         x, y = float(xy[0]), float(xy[1])
-        return [m for m in self.grid.query(xy).tolist()
+        return [m for m in self.grid.query(xy)
                 if (self._ends[m][0] - x) ** 2 + (self._ends[m][1] - y) ** 2 <= radius_m ** 2]
 
     def locate(self, m: int, xy: np.ndarray) -> tuple[float, float, float]:

@@ -90,7 +90,7 @@ class StopLines:
         """
         out = []
         cx, cy = centre
-        for m in self.grid.query(centre).tolist():
+        for m in self.grid.query(centre):
             (ex, ey), (dx, dy), p, q = self._rows[m]
             if (ex - cx) ** 2 + (ey - cy) ** 2 <= max_dist_m ** 2 and dx * heading[0] + dy * heading[1] > 0.0 \
                     and segment_crosses(near, far, p, q):
@@ -137,7 +137,7 @@ class RedLight(Criterion):
 
     def update(self, snap: WorldSnapshot) -> list[Event]:
         cfg, ego = self.ctx.config, snap.ego
-        if self.lines.grid.query(ego.xy).size == 0:  # no stop line near: the common case
+        if not self.lines.grid.query(ego.xy):  # no stop line near: the common case
             return []
         near, far, heading = ego_tail(ego.xy, ego.yaw, ego.length, cfg.red_light_tail_near_frac,
                                       cfg.red_light_tail_far_m)
