@@ -23,12 +23,12 @@ import bench_evaluator  # noqa: E402
 import ctxdrive_sumo.runner as runner  # noqa: E402
 from ctxdrive_sumo.agents.expert import ExpertAgent  # noqa: E402
 from ctxdrive_sumo.contact import ContactModel  # noqa: E402
+from ctxdrive_sumo.hooks import Callback  # noqa: E402
 from ctxdrive_sumo.monitor import Monitor  # noqa: E402
-from ctxdrive_sumo.routes import plan_route  # noqa: E402
 from ctxdrive_sumo.scenario import load_scenario  # noqa: E402
 from ctxdrive_sumo.sensors.suite import SensorSuite  # noqa: E402
-from ctxdrive_sumo.sim.session import SumoSession  # noqa: E402
-from ctxdrive_sumo.world.map import load_world  # noqa: E402
+from ctxdrive_sumo.sim.dynamics import EgoVehicleSpec  # noqa: E402
+from ctxdrive_sumo.sim.session import SessionConfig, SumoSession  # noqa: E402
 
 PHASES = [  # (owner, attribute, label)
     (SumoSession, "snapshot", "snapshot"), (SensorSuite, "render", "sensors"), (runner, "build_observation", "obs"),
@@ -52,6 +52,26 @@ def timed(seconds: collections.Counter):
         setattr(owner, attr, wrapper)
 
 
+class _Clock(Callback):
+    """Wall time from the first to the last tick: the loop's rate without the route's set-up."""
+
+    def __init__(self):
+        self.first = self.last = None
+        self.ticks = 0
+
+    def on_step(self, step) -> None:
+        self.last, self.ticks = time.perf_counter(), self.ticks + 1
+        self.first = self.first or self.last
+
+
+def bare_rate(scenario, steps: int) -> float:
+    """Steps per second of bare libsumo on the scenario (SUMO started before the clock)."""
+    with SumoSession(scenario, SessionConfig(seed=scenario.seed), EgoVehicleSpec()) as session:
+        t0 = time.perf_counter()
+        session.run_bare(steps)
+        return steps / (time.perf_counter() - t0)
+
+
 def main(argv=None) -> None:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("scenario", type=Path)
@@ -60,18 +80,15 @@ def main(argv=None) -> None:
     p.add_argument("--sensors", action="store_true", help="render the BEV and the three cameras every tick")
     args = p.parse_args(argv)
     scenario = load_scenario(args.scenario)
-    world = load_world(scenario.net_path, scenario.additional_files)
-    spec = next(s for s in scenario.read_routes() if args.route_id in (None, s.route_id))
-    plan = plan_route(world, spec)
     steps = int(round(args.seconds / scenario.step_length_s))
-    names = ("bev", "rgb_left", "rgb_front", "rgb_right")
-    make_sensors = (lambda w: SensorSuite(w, names)) if args.sensors else None  # noqa: E731
-    bench_evaluator.bare(scenario, steps, scenario.seed)  # warm-up: the first SUMO start of a process is slower
-    bare = bench_evaluator.bare(scenario, steps, scenario.seed)
+    bare_rate(scenario, steps)  # warm-up: the first SUMO start of a process is slower
+    bare = bare_rate(scenario, steps)
     seconds: collections.Counter = collections.Counter()
     timed(seconds)
-    rate = bench_evaluator.evaluator(scenario, world, plan, steps, scenario.seed, make_sensors)
-    print(f"scenario {scenario.name}, route {plan.route_id}, {steps} ticks{', 4 sensors' if args.sensors else ''}")
+    clock = _Clock()
+    bench_evaluator.drive(scenario, args.route_id, steps, clock, sensors=args.sensors)
+    rate = (clock.ticks - 1) / (clock.last - clock.first)
+    print(f"scenario {scenario.name}, {steps} ticks{', 4 sensors' if args.sensors else ''}")
     print(f"{'bare SUMO step':12s} {1e3 / bare:7.3f} ms")
     print(f"{'whole tick':12s} {1e3 / rate:7.3f} ms")
     for label, s in seconds.most_common():

@@ -245,7 +245,7 @@ class SumoSession:
         POS, ANGLE, SPEED, TYPE, LANE, LANEPOS, SIGNALS, VEHICLE = (
             C.VAR_POSITION3D, C.VAR_ANGLE, C.VAR_SPEED, C.VAR_TYPE, C.VAR_LANE_ID, C.VAR_LANEPOSITION, C.VAR_SIGNALS,
             C.VAR_VEHICLE)
-        pedestrian = int(ActorKind.PEDESTRIAN)
+        pedestrian, types = int(ActorKind.PEDESTRIAN), self._type_cache
         rows = []
         for aid in sorted(results):
             res = results[aid]
@@ -253,7 +253,7 @@ class SumoSession:
             if aid == EGO_ID or (is_person and res[VEHICLE]):
                 continue  # the ego; a person riding in a vehicle
             type_id = res[TYPE]
-            length, width, height, kind = self._type(type_id)
+            length, width, height, kind = types.get(type_id) or self._type(type_id)
             x, y, z = res[POS]
             yaw = sumo_angle_to_yaw(res[ANGLE])
             if is_person:  # a person's position is its centre; a vehicle's its front bumper

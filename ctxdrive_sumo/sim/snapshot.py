@@ -85,14 +85,13 @@ class Actors:
         if not rows:
             return _NO_ACTORS
         ids, type_ids, kind, x, y, z, yaw, speed, length, width, height, lane_ids, lane_pos, signals = zip(*rows)
-        f = frozen_array((x, y, z, yaw, speed, length, width, height, lane_pos), np.float64)
+        f = frozen_array([*x, *y, *z, *yaw, *speed, *length, *width, *height, *lane_pos], np.float64).reshape(9, -1)
         actors = cls(ids=ids, type_ids=type_ids, kind=frozen_array(kind, np.int8), xy=f[:2].T, z=f[2], yaw=f[3],
                      speed=f[4], length=f[5], width=f[6], height=f[7], lane_ids=lane_ids, lane_pos=f[8],
                      signals=frozen_array(signals, np.int32))
-        # fill the cached ``boxes`` from the rows at hand (as floats, the arrays' values exactly)
-        actors.__dict__["boxes"] = [
-            (float(r[3]), float(r[4]), float(r[6]), float(r[8]), float(r[9]), float(r[5]), float(r[10]),
-             0.5 * math.hypot(r[8], r[9]), float(r[7]), int(r[2])) for r in rows]
+        # fill the cached ``boxes`` from the rows at hand (the session's rows hold Python floats)
+        actors.__dict__["boxes"] = [(r[3], r[4], r[6], r[8], r[9], r[5], r[10], 0.5 * math.hypot(r[8], r[9]), r[7], r[2])
+                                    for r in rows]
         return actors
 
     @cached_property
