@@ -39,8 +39,8 @@ from ctxdrive_sumo.sim.dynamics import EgoVehicleSpec
 from ctxdrive_sumo.sim.snapshot import ActorKind, WorldSnapshot
 
 _RED = frozenset("rRu")
-_PEDESTRIAN = int(ActorKind.PEDESTRIAN)  # a plain int: comparing numpy scalars with an IntEnum is slow
 _YELLOW = frozenset("yY")
+_PEDESTRIAN = int(ActorKind.PEDESTRIAN)  # a plain int: comparing numpy scalars with an IntEnum is slow
 
 
 @dataclass(frozen=True)
@@ -112,7 +112,7 @@ class ExpertAgent(Agent):
         self._v_limit = np.minimum(speed, np.sqrt(cfg.max_lat_accel_mps2 / np.maximum(curvature, 1e-4)))
         self._v_limit2 = (self._v_limit ** 2).tolist()
         self._s_list = self._s.tolist()
-        # junction entries: (s of the stop line, link, index into plan.links)
+        # junction entries, one per plan link: (s of the stop line, link)
         self._entries = [(float(plan.s_m[i]), link) for i, link in zip(plan.link_start_index, plan.links)]
         self._entry_s = [s for s, _ in self._entries]  # ascending: the plan meets its junctions in order
         self._exits = [float(plan.s_m[min(len(plan.s_m) - 1, i + self._link_len(plan, k))])
@@ -296,7 +296,7 @@ class ExpertAgent(Agent):
         i0, i1 = bisect.bisect_left(self._s_list, s0), bisect.bisect_left(self._s_list, s1)
         v_change = min(v, float(np.min(self._v_limit[i0:max(i1, i0 + 1)])))  # it may slow down while changing
         for i in idx:
-            sa, _, _ = poly.project(float(actors.xy[i, 0]), float(actors.xy[i, 1]))
+            sa, _, _ = poly.project(*actors.boxes[i][:2])
             half = 0.5 * (ego.length + actors.length[i]) + cfg.gap_m
             ahead, v_a = sa - s_ego, float(actors.speed[i])
             beside = -half < ahead < half + max(0.0, v - v_a) * cfg.lane_change_gap_s

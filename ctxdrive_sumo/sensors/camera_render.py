@@ -40,10 +40,9 @@ class _Candidates:
     normal: np.ndarray  # (F, 3)
     centre: np.ndarray  # (F, 3)
     radius: np.ndarray  # (F,)
-    rgb: np.ndarray  # (F, 3) uint8
+    rgb: np.ndarray  # (F, 3) uint8, fogged by the distance from the camera position
     cls: np.ndarray  # (F,) uint8
-    dist: np.ndarray  # (F,) distance of the centre from the camera, m
-    key: np.ndarray  # (F,) sort distance (dist + bias), m
+    key: np.ndarray  # (F,) sort distance (distance of the centre + bias), m
     convex: bool
 
     def __len__(self) -> int:
@@ -62,40 +61,36 @@ class _Draws:
     convex: bool
 
 
-def _precull(sets: Sequence[tuple[FaceSet, object]], pos: np.ndarray, far_m: float) -> _Candidates | None:
+def _precull(sets: Sequence[tuple[FaceSet, object]], pos: np.ndarray, cfg) -> _Candidates | None:
     """Faces of ``sets`` ((face set, sort bias: scalar or per face), all convex or all not) that lie
-    within ``far_m`` of ``pos`` and face it; concatenated in the order given."""
+    within ``cfg.far_m`` of ``pos`` and face it, fogged by their distance (as the colours of every
+    camera at ``pos``); concatenated in the order given."""
     parts = []
     for fs, bias in sets:
         if not len(fs):
             continue
         d = fs.centre - pos
         dist = np.sqrt(np.einsum("ij,ij->i", d, d))
-        idx = np.flatnonzero((dist - fs.radius < far_m) & (np.einsum("ij,ij->i", fs.normal, d) < 0))
+        idx = np.flatnonzero((dist - fs.radius < cfg.far_m) & (np.einsum("ij,ij->i", fs.normal, d) < 0))
         if len(idx):
-            key = dist[idx] + (bias[idx] if np.ndim(bias) else bias)
+            dist = dist[idx]
+            key = dist + (bias[idx] if np.ndim(bias) else bias)
             parts.append((fs.verts[idx], fs.normal[idx], fs.centre[idx], fs.radius[idx], fs.rgb[idx], fs.cls[idx],
-                          dist[idx], key, fs.convex))
+                          key, dist))
     if not parts:
         return None
-    if len(parts) == 1:
-        return _Candidates(*parts[0])
-    return _Candidates(*(np.concatenate(col) for col in list(zip(*parts))[:8]), parts[0][8])
-
-
-def _outside(pc: np.ndarray, view: CameraView) -> np.ndarray:
-    """(F,) faces with every vertex (F, K, 3 camera frame) outside one frustum plane."""
-    cfg = view.cfg
-    f = cfg.focal_px
-    cx, cy = cfg.principal_px
-    w, h = cfg.crop_width_px, cfg.crop_height_px
-    x, y, z = pc[..., 0], pc[..., 1], pc[..., 2]
-    return ((z < cfg.near_m).all(1) | (f * x + (cx + 0.5) * z < 0).all(1) | (f * x + (cx - w + 0.5) * z > 0).all(1)
-            | (f * y + (cy + 0.5) * z < 0).all(1) | (f * y + (cy - h + 0.5) * z > 0).all(1))
+    cols = parts[0] if len(parts) == 1 else [np.concatenate(col) for col in zip(*parts)]
+    fog = np.clip((cols[7] - cfg.fog_start_m) / (cfg.far_m - cfg.fog_start_m), 0.0, 1.0)[:, None]
+    rgb = (cols[4] * (1.0 - fog) + HAZE * fog).astype(np.uint8)
+    return _Candidates(*cols[:4], rgb, *cols[5:7], sets[0][0].convex)
 
 
 def _collect(c: _Candidates, pose: CameraPose, view: CameraView, with_planes: bool) -> _Draws | None:
-    """Frustum-cull, clip and project one candidate set for one camera; None when nothing is visible."""
+    """Frustum-cull, clip and project one candidate set for one camera; None when nothing is visible.
+
+    Counted in numpy calls, not in faces: a set holds a few hundred faces at most, so the
+    cost is the number of array operations, and the side planes are tested in one product.
+    """
     cfg = view.cfg
     rot_t = pose.rot.T
     cc = c.centre @ rot_t + pose.t  # centres, camera frame
@@ -104,25 +99,27 @@ def _collect(c: _Candidates, pose: CameraPose, view: CameraView, with_planes: bo
     if not len(idx):
         return None
     pc = c.verts[idx] @ rot_t + pose.t
-    keep = ~_outside(pc, view)  # ... then the exact one on the vertices of what is left
-    idx, pc = idx[keep], pc[keep]
-    if not len(idx):
+    behind = pc[..., 2] < cfg.near_m  # (F, K)
+    # ... then the exact one on the vertices of what is left: all behind the near plane or all outside a side
+    keep = np.flatnonzero(~(behind.all(1) | (pc @ view.frustum.T < 0).all(1).any(1)))
+    if not len(keep):
         return None
-    f = cfg.focal_px
-    cxy = np.array(cfg.principal_px)
-    front = (pc[..., 2] >= cfg.near_m).all(1)
-    z = np.where(front[:, None, None], pc[..., 2:3], 1.0)  # faces crossing the near plane are redone below
+    idx, pc, behind = idx[keep], pc[keep], behind[keep]
+    f, cxy = cfg.focal_px, np.array(cfg.principal_px)
+    crossing = np.flatnonzero(behind.any(1)).tolist()  # redone below, clipped at the near plane
+    z = pc[..., 2:3]
+    if crossing:
+        z = z.copy()
+        z[crossing] = 1.0
     polys = list(np.rint((f * pc[..., :2] / z + cxy) * _SCALE).astype(np.int32))
-    for i in np.flatnonzero(~front).tolist():
+    for i in crossing:
         clipped = clip_near(pc[i], cfg.near_m)
         polys[i] = np.rint((f * clipped[:, :2] / clipped[:, 2:3] + cxy) * _SCALE).astype(np.int32)
     plane = None
     if with_planes:
         n_c = c.normal[idx] @ rot_t
         plane = np.c_[n_c, np.einsum("ij,ij->i", n_c, cc[idx])]
-    fog = np.clip((c.dist[idx] - cfg.fog_start_m) / (cfg.far_m - cfg.fog_start_m), 0.0, 1.0)[:, None]
-    rgb = (c.rgb[idx] * (1.0 - fog) + HAZE * fog).astype(np.uint8)
-    return _Draws(c.key[idx], polys, rgb, c.cls[idx], plane, c.convex)
+    return _Draws(c.key[idx], polys, c.rgb[idx], c.cls[idx], plane, c.convex)
 
 
 def _ground(static: CameraStatic, view: CameraView, pose: CameraPose, ground_z: float, outputs) -> dict:
@@ -238,8 +235,8 @@ def render_cameras(static: CameraStatic, views: Mapping[str, CameraView], snapsh
     for name, kinds in outputs.items():
         cfg = views[name].cfg
         pose = camera_pose(cfg, ego.xy, ego.z, ego.yaw)
-        key = (*cfg.mount_m.tolist(), cfg.far_m)
-        if key not in shared:  # cameras mounted at one point share the distance and back-face culls
-            shared[key] = [c for g in groups if (c := _precull(g, pose.pos, cfg.far_m)) is not None]
+        key = (*cfg.mount_m.tolist(), cfg.far_m, cfg.fog_start_m)
+        if key not in shared:  # cameras mounted at one point share the distance and back-face culls, and fog
+            shared[key] = [c for g in groups if (c := _precull(g, pose.pos, cfg)) is not None]
         images[name] = render_view(static, views[name], pose, ego.z, shared[key], frozenset(kinds))
     return images
