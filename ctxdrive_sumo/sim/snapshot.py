@@ -10,7 +10,6 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from enum import IntEnum
-from functools import cached_property
 from typing import Mapping
 
 import numpy as np
@@ -35,9 +34,8 @@ def frozen_array(a, dtype) -> np.ndarray:
     return arr
 
 
-@dataclass(frozen=True, eq=False)
 class Actors:
-    """N actors other than the ego, struct of arrays (row i is actor ``ids[i]``).
+    """N actors other than the ego, struct of arrays (row i is actor ``ids[i]``); immutable.
 
     Attributes:
         ids: SUMO vehicle or person ids.
@@ -51,69 +49,79 @@ class Actors:
         lane_ids: SUMO lane id each actor is on ('' when off the network).
         lane_pos: (N,) float64 m, SUMO lane position (front bumper for vehicles).
         signals: (N,) int32 SUMO signal bits (bit 3 = brake light); 0 for persons.
+        boxes: per actor (x, y, yaw, length, width, z, height, half diagonal, speed, kind) as
+            Python numbers, for the per-tick kernels (the expert, collision, contact), which
+            loop over a handful of actors where numpy's per-call overhead would dominate.
+
+    Made from rows (:meth:`from_rows`) every tick, so what it costs is the number of numpy
+    calls, not N: the read-only arrays are built on first use, all at once from one (9, N)
+    float block, and a tick that renders no sensor usually needs none of them.
     """
 
-    ids: tuple[str, ...]
-    type_ids: tuple[str, ...]
-    kind: np.ndarray
-    xy: np.ndarray
-    z: np.ndarray
-    yaw: np.ndarray
-    speed: np.ndarray
-    length: np.ndarray
-    width: np.ndarray
-    height: np.ndarray
-    lane_ids: tuple[str, ...]
-    lane_pos: np.ndarray
-    signals: np.ndarray
+    __slots__ = ("ids", "type_ids", "lane_ids", "boxes", "_rows", "_arrays")
 
-    def __len__(self) -> int:
-        return len(self.ids)
+    def __init__(self, rows: tuple[tuple, ...] = ()):
+        """``rows``: (id, type_id, kind, x, y, z, yaw, speed, length, width, height, lane_id, lane_pos,
+        signals) per actor, as :meth:`from_rows` takes them."""
+        put = object.__setattr__
+        put(self, "_rows", rows)
+        put(self, "_arrays", None)
+        put(self, "ids", tuple(r[0] for r in rows))
+        put(self, "type_ids", tuple(r[1] for r in rows))
+        put(self, "lane_ids", tuple(r[11] for r in rows))
+        put(self, "boxes", [(r[3], r[4], r[6], r[8], r[9], r[5], r[10], 0.5 * math.hypot(r[8], r[9]), r[7], r[2])
+                            for r in rows])
+
+    @classmethod
+    def from_rows(cls, rows) -> "Actors":
+        """Build from rows (id, type_id, kind, x, y, z, yaw, speed, length, width, height, lane_id, lane_pos, signals)."""
+        return cls(tuple(rows)) if rows else _NO_ACTORS
 
     @classmethod
     def empty(cls) -> "Actors":
         return _NO_ACTORS
 
-    @classmethod
-    def from_rows(cls, rows: list[tuple]) -> "Actors":
-        """Build from rows (id, type_id, kind, x, y, z, yaw, speed, length, width, height, lane_id, lane_pos, signals).
+    def __len__(self) -> int:
+        return len(self._rows)
 
-        Built every tick for a handful of actors, so the cost is in the number of numpy
-        calls, not in N: all float columns come from one read-only (9, N) block (each a
-        contiguous row of it; ``xy`` its first two rows, transposed).
-        """
-        if not rows:
-            return _NO_ACTORS
-        ids, type_ids, kind, x, y, z, yaw, speed, length, width, height, lane_ids, lane_pos, signals = zip(*rows)
-        f = frozen_array([*x, *y, *z, *yaw, *speed, *length, *width, *height, *lane_pos], np.float64).reshape(9, -1)
-        actors = cls(ids=ids, type_ids=type_ids, kind=frozen_array(kind, np.int8), xy=f[:2].T, z=f[2], yaw=f[3],
-                     speed=f[4], length=f[5], width=f[6], height=f[7], lane_ids=lane_ids, lane_pos=f[8],
-                     signals=frozen_array(signals, np.int32))
-        # fill the cached ``boxes`` from the rows at hand (the session's rows hold Python floats)
-        actors.__dict__["boxes"] = [(r[3], r[4], r[6], r[8], r[9], r[5], r[10], 0.5 * math.hypot(r[8], r[9]), r[7], r[2])
-                                    for r in rows]
-        return actors
+    def __repr__(self) -> str:
+        return f"Actors({', '.join(self.ids)})"
 
-    @cached_property
-    def boxes(self) -> list[tuple]:
-        """Per actor (x, y, yaw, length, width, z, height, half diagonal, speed, kind) as Python
-        floats (kind an int), once per snapshot (:meth:`from_rows` fills it from its rows) for
-        the per-tick kernels (collision, contact, the expert), which loop over a handful of
-        actors where numpy's per-call overhead would dominate."""
-        if not self.ids:
-            return []
-        cols = np.stack([self.xy[:, 0], self.xy[:, 1], self.yaw, self.length, self.width, self.z, self.height,
-                         0.5 * np.hypot(self.length, self.width), self.speed])
-        return [(*row, kind) for row, kind in zip(cols.T.tolist(), self.kind.tolist())]
+    def __setattr__(self, name, value):
+        raise AttributeError(f"Actors is immutable (cannot set {name!r})")
+
+    __delattr__ = __setattr__
+
+    def __reduce__(self):
+        return Actors, (self._rows,)
+
+    def _column(self, name: str) -> np.ndarray:
+        if self._arrays is None:
+            columns = list(zip(*self._rows)) if self._rows else [()] * 14
+            _, _, kind, x, y, z, yaw, speed, length, width, height, _, lane_pos, signals = columns
+            f = frozen_array([*x, *y, *z, *yaw, *speed, *length, *width, *height, *lane_pos], np.float64).reshape(9, -1)
+            object.__setattr__(self, "_arrays", {
+                "kind": frozen_array(kind, np.int8), "xy": f[:2].T, "z": f[2], "yaw": f[3], "speed": f[4],
+                "length": f[5], "width": f[6], "height": f[7], "lane_pos": f[8], "signals": frozen_array(signals, np.int32)})
+        return self._arrays[name]
+
+    kind = property(lambda self: self._column("kind"))
+    xy = property(lambda self: self._column("xy"))
+    z = property(lambda self: self._column("z"))
+    yaw = property(lambda self: self._column("yaw"))
+    speed = property(lambda self: self._column("speed"))
+    length = property(lambda self: self._column("length"))
+    width = property(lambda self: self._column("width"))
+    height = property(lambda self: self._column("height"))
+    lane_pos = property(lambda self: self._column("lane_pos"))
+    signals = property(lambda self: self._column("signals"))
 
     @property
     def is_pedestrian(self) -> np.ndarray:
         return self.kind == ActorKind.PEDESTRIAN
 
 
-_z = frozen_array([], np.float64)
-_NO_ACTORS = Actors((), (), frozen_array([], np.int8), frozen_array(np.zeros((0, 2)), np.float64), _z, _z, _z, _z, _z,
-                    _z, (), _z, frozen_array([], np.int32))
+_NO_ACTORS = Actors()
 
 
 @dataclass(frozen=True, eq=False)
