@@ -44,8 +44,8 @@ class RouteCompletion(Criterion):
         if j >= 0:
             self.index = j
             self.pct = 100.0 * ctx.s_list[j] / ctx.s_list[-1]
-        end = ctx.xyz[-1]
-        dist = math.dist((snap.ego.xy[0], snap.ego.xy[1], snap.ego.z), (end[0], end[1], end[2]))
+        ex, ey = snap.ego.xy
+        dist = math.dist((float(ex), float(ey), snap.ego.z), ctx.xyz_list[-1])
         if self.pct > cfg.completion_pct and dist < cfg.completion_distance_m:
             self.completed = True
             self.pct = 100.0
