@@ -9,7 +9,7 @@ import pytest
 
 from ctxdrive_sumo.agents.expert import ExpertAgent
 from ctxdrive_sumo.hooks import Callback, RunInfo
-from ctxdrive_sumo.monitor import EventType, Monitor, protocol_config
+from ctxdrive_sumo.monitor import Monitor, protocol_config
 from ctxdrive_sumo.routes import plan_route
 from ctxdrive_sumo.runner import EpisodeConfig, run_routes
 from ctxdrive_sumo.scenario import load_scenario

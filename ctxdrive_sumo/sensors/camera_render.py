@@ -22,6 +22,7 @@ import numpy as np
 
 from ctxdrive_sumo.sensors.camera import HAZE, TERRAIN, CameraPose, CameraStatic, CameraView, camera_pose
 from ctxdrive_sumo.sensors.classes import CameraClass
+from ctxdrive_sumo.sensors.config import CameraConfig
 from ctxdrive_sumo.sensors.geometry import clip_near
 from ctxdrive_sumo.sensors.scene import FaceSet, lamp_faces
 from ctxdrive_sumo.sensors.signals import strip_classes
@@ -61,7 +62,7 @@ class _Draws:
     convex: bool
 
 
-def _precull(sets: Sequence[tuple[FaceSet, object]], pos: np.ndarray, cfg) -> _Candidates | None:
+def _precull(sets: Sequence[tuple[FaceSet, object]], pos: np.ndarray, cfg: CameraConfig) -> _Candidates | None:
     """Faces of ``sets`` ((face set, sort bias: scalar or per face), all convex or all not) that lie
     within ``cfg.far_m`` of ``pos`` and face it, fogged by their distance (as the colours of every
     camera at ``pos``); concatenated in the order given."""
@@ -148,7 +149,8 @@ def _ground(static: CameraStatic, view: CameraView, pose: CameraPose, ground_z: 
             hazy[:] = (hazy * (1.0 - a) + HAZE * a).astype(np.uint8)
     if "semantic" in outputs:
         k = view.bands[0][3]  # the first band starts at ground_v0; level 0 is on the raster's pixel grid
-        cv2.warpPerspective(static.raster.classes, k @ plane @ static.textures[0][1], (w, h - v0), dst=out["semantic"][v0:],
+        cv2.warpPerspective(static.raster.classes, k @ plane @ static.textures[0][1], (w, h - v0),
+                            dst=out["semantic"][v0:],
                             flags=cv2.INTER_NEAREST, borderMode=cv2.BORDER_CONSTANT, borderValue=0)
     return out
 

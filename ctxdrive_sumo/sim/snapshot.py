@@ -74,7 +74,8 @@ class Actors:
 
     @classmethod
     def from_rows(cls, rows) -> "Actors":
-        """Build from rows (id, type_id, kind, x, y, z, yaw, speed, length, width, height, lane_id, lane_pos, signals)."""
+        """Build from rows (id, type_id, kind, x, y, z, yaw, speed, length, width, height, lane_id, lane_pos,
+        signals)."""
         return cls(tuple(rows)) if rows else _NO_ACTORS
 
     @classmethod
@@ -102,7 +103,8 @@ class Actors:
             f = frozen_array([*x, *y, *z, *yaw, *speed, *length, *width, *height, *lane_pos], np.float64).reshape(9, -1)
             object.__setattr__(self, "_arrays", {
                 "kind": frozen_array(kind, np.int8), "xy": f[:2].T, "z": f[2], "yaw": f[3], "speed": f[4],
-                "length": f[5], "width": f[6], "height": f[7], "lane_pos": f[8], "signals": frozen_array(signals, np.int32)})
+                "length": f[5], "width": f[6], "height": f[7], "lane_pos": f[8],
+                "signals": frozen_array(signals, np.int32)})
         return self._arrays[name]
 
     kind = property(lambda self: self._column("kind"))

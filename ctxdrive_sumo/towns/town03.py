@@ -11,7 +11,7 @@ from __future__ import annotations
 import math
 
 from ctxdrive_sumo.towns.config import TownConfig, training_sets
-from ctxdrive_sumo.towns.grid import (ARTERIAL, RING, SIDE, arc, assign_junction_types, grid,
+from ctxdrive_sumo.towns.grid import (ARTERIAL, SIDE, arc, assign_junction_types, grid,
                                       set_shape)
 from ctxdrive_sumo.towns.netspec import NetSpec, RoadType
 from ctxdrive_sumo.towns.obstacles import ObstacleStyle
