@@ -105,8 +105,10 @@ def lockstep(kinds: list[str], cfg_path: Path, route_id: str | None, chunks: int
         procs.append(proc)
         conns[kind] = here
     for kind in kinds:
-        if conns[kind].recv() != "ready":
-            raise RuntimeError(f"the {kind} worker failed to start")
+        try:
+            conns[kind].recv()  # "ready": set-up done
+        except EOFError:
+            raise RuntimeError(f"the {kind} worker died during set-up (its traceback is above)") from None
     seconds: dict[str, list] = {kind: [] for kind in kinds}
     for _ in range(chunks):
         for kind in kinds:
