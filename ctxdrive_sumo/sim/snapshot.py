@@ -61,8 +61,8 @@ class Actors:
     __slots__ = ("ids", "type_ids", "lane_ids", "boxes", "_rows", "_arrays")
 
     def __init__(self, rows: tuple[tuple, ...] = ()):
-        """``rows``: (id, type_id, kind, x, y, z, yaw, speed, length, width, height, lane_id, lane_pos,
-        signals) per actor, as :meth:`from_rows` takes them."""
+        """``rows``: per actor (id, type_id, kind, x, y, z, yaw, speed, length, width, height, lane_id,
+        lane_pos, signals), in the units of the attributes."""
         put = object.__setattr__
         put(self, "_rows", rows)
         put(self, "_arrays", None)
@@ -74,8 +74,7 @@ class Actors:
 
     @classmethod
     def from_rows(cls, rows) -> "Actors":
-        """Build from rows (id, type_id, kind, x, y, z, yaw, speed, length, width, height, lane_id, lane_pos,
-        signals)."""
+        """Build from a sequence of rows (see ``__init__``); no rows give the shared empty instance."""
         return cls(tuple(rows)) if rows else _NO_ACTORS
 
     @classmethod
