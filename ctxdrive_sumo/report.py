@@ -335,9 +335,9 @@ def recompute(run_dir: str | Path) -> Recomputed:
     df = pd.read_csv(run_dir / ROUTES_CSV)
     configs = {name: protocol_config(name) for name in df["protocol"].unique()} if len(df) else {}
     factor = {col: df["protocol"].map({n: getattr(c, attr) for n, c in configs.items()}).astype(float)
-              for col, attr in (("collisions_pedestrian", "penalty_pedestrian"), ("collisions_vehicle", "penalty_vehicle"),
-                                ("collisions_layout", "penalty_layout"), ("red_light", "penalty_red_light"),
-                                ("stop_sign", "penalty_stop"))}
+              for col, attr in (("collisions_pedestrian", "penalty_pedestrian"),
+                                ("collisions_vehicle", "penalty_vehicle"), ("collisions_layout", "penalty_layout"),
+                                ("red_light", "penalty_red_light"), ("stop_sign", "penalty_stop"))}
     ip = (1.0 - df["outside_route_lanes_pct"] / 100.0).astype(float)
     for col, f in factor.items():
         ip = ip * f ** df[col]

@@ -3,7 +3,8 @@
 Per camera and frame:
 1. the ground is a plane at the ego's elevation, so its image is a homography of
    the world-aligned ground texture (``cv2.warpPerspective``, rows below the horizon
-   only, each band of rows from the mip level that matches its ground footprint); the sky is a fixed gradient above the horizon; distant rows fade into haze;
+   only, each band of rows from the mip level that matches its ground footprint); the
+   sky is a fixed gradient above the horizon; distant rows fade into haze;
 2. faces (extruded obstacles, traffic-light structures with lit lamps, actor boxes)
    are back-face culled, frustum culled, clipped against the near plane
    (Sutherland-Hodgman, so nothing behind the camera is mirrored), sorted far to near

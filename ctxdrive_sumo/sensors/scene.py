@@ -308,7 +308,8 @@ def _mast(strips: LightStrips, idx: list[int]) -> list[FaceSet]:
     base = strips.stop_xy[right_i] - left * (strips.half_width_m[right_i] + POLE_OUT_M)
     h = strips.heading[right_i]
     s = POLE_SIDE_M / 2.0
-    pole = np.array([base + h * s + left * s, base - h * s + left * s, base - h * s - left * s, base + h * s - left * s])
+    pole = np.array([base + h * s + left * s, base - h * s + left * s,
+                     base - h * s - left * s, base + h * s - left * s])
     tip = strips.stop_xy[left_i] + left * strips.half_width_m[left_i]
     a = 0.08
     arm = np.array([tip + h * a, base + h * a, base - h * a, tip - h * a])
