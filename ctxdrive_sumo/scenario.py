@@ -12,7 +12,7 @@ from pathlib import Path
 
 from ctxdrive_sumo.errors import ScenarioError
 from ctxdrive_sumo.routes.plan import RouteSpec
-from ctxdrive_sumo.routes.xml import read_routes
+from ctxdrive_sumo.routes.xml import parse_xml, read_routes
 
 STEP_LENGTH_S = 0.05  # 20 Hz, as the Leaderboard
 
@@ -51,12 +51,7 @@ def _files(cfg: Path, value: str | None) -> tuple[Path, ...]:
 def load_scenario(cfg_path: str | Path, routes_path: str | Path | None = None) -> Scenario:
     """Read and validate a sumocfg; ``routes_path`` overrides the ``<stem>.routes.xml`` sidecar."""
     cfg = Path(cfg_path).resolve()
-    if not cfg.is_file():
-        raise ScenarioError(cfg_path, "scenario file not found")
-    try:
-        root = ET.parse(cfg).getroot()
-    except ET.ParseError as exc:
-        raise ScenarioError(cfg_path, f"malformed sumocfg: {exc}") from None
+    root = parse_xml(cfg, cfg_path, "scenario file not found", "malformed sumocfg")
     if root.tag not in ("configuration", "sumoConfiguration"):
         raise ScenarioError(cfg_path, f"not a SUMO configuration (root element <{root.tag}>)")
     nets = _files(cfg, _option(root, "net-file"))

@@ -17,15 +17,21 @@ from ctxdrive_sumo.errors import ScenarioError
 from ctxdrive_sumo.routes.plan import RouteSpec
 
 
+def parse_xml(path: Path, shown: str | Path, missing: str, malformed: str) -> ET.Element:
+    """The root element of the XML file ``path``; a ScenarioError naming ``shown`` ("<missing>",
+    or "<malformed>: <parser message>") when it is not a file or not well-formed XML."""
+    if not path.is_file():
+        raise ScenarioError(shown, missing)
+    try:
+        return ET.parse(path).getroot()
+    except ET.ParseError as exc:
+        raise ScenarioError(shown, f"{malformed}: {exc}") from None
+
+
 def read_routes(path: str | Path) -> list[RouteSpec]:
     """All routes of a route file, in file order; raises ScenarioError on any problem."""
     path = Path(path)
-    if not path.is_file():
-        raise ScenarioError(path, "route file not found")
-    try:
-        root = ET.parse(path).getroot()
-    except ET.ParseError as exc:
-        raise ScenarioError(path, f"malformed XML: {exc}") from None
+    root = parse_xml(path, path, "route file not found", "malformed XML")
     if root.tag != "routes":
         raise ScenarioError(path, f"expected a <routes> root element, found <{root.tag}>")
     routes, seen = [], set()
