@@ -6,6 +6,7 @@ from pathlib import Path
 
 import pytest
 
+from ctxdrive_sumo.world.map import load_world
 from tests import nets
 
 REPO = Path(__file__).resolve().parents[1]
@@ -41,3 +42,20 @@ def stop_net(net_dir) -> Path:
 @pytest.fixture(scope="session")
 def grid_net(net_dir) -> Path:
     return nets.build_grid(net_dir)
+
+
+# The WorldMaps of those nets: immutable, so one per session serves every module (a module
+# that needs other layers, e.g. obstacles, defines its own fixture of the same name).
+@pytest.fixture(scope="session")
+def world(straight_net):
+    return load_world(straight_net)
+
+
+@pytest.fixture(scope="session")
+def cross(cross_net):
+    return load_world(cross_net)
+
+
+@pytest.fixture(scope="session")
+def grid(grid_net):
+    return load_world(grid_net)

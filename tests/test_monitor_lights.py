@@ -22,11 +22,6 @@ def tls(**at) -> dict:
 
 
 @pytest.fixture(scope="module")
-def cross(cross_net):
-    return load_world(cross_net)
-
-
-@pytest.fixture(scope="module")
 def stopcross(stop_net):
     return load_world(stop_net)
 

@@ -17,11 +17,6 @@ LANE_Y = -4.8  # WE_1, eastbound right lane of the straight net
 
 
 @pytest.fixture(scope="module")
-def world(straight_net):
-    return load_world(straight_net)
-
-
-@pytest.fixture(scope="module")
 def plan(world):
     return make_plan(world, (10, LANE_Y, 0), (290, LANE_Y, 0))
 

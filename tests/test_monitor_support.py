@@ -160,12 +160,6 @@ def test_plan_builder_gives_a_real_plan(cross):
     assert math.isclose(plan.yaw[0], 0.0, abs_tol=1e-9)
 
 
-@pytest.fixture(scope="module")
-def cross(cross_net):
-    from ctxdrive_sumo.world.map import load_world
-    return load_world(cross_net)
-
-
 def test_lane_index_agrees_with_the_world_maps_shapely_lookup(cross):
     from ctxdrive_sumo.monitor.lane_index import LaneIndex
     index = LaneIndex(cross)

@@ -17,15 +17,9 @@ from ctxdrive_sumo.report import (
     read_routes_csv, verify_run,
 )
 from ctxdrive_sumo.sim.snapshot import ActorKind
-from ctxdrive_sumo.world.map import load_world
 from tests.test_monitor_support import actor, drive, ego, make_plan, new_monitor, straight_poses
 
 LANE_Y = -4.8
-
-
-@pytest.fixture(scope="module")
-def world(straight_net):
-    return load_world(straight_net)
 
 
 @pytest.fixture(scope="module")

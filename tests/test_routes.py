@@ -11,17 +11,6 @@ from ctxdrive_sumo.routes.gps import carla_to_gps
 from ctxdrive_sumo.routes.planner import DOWNSAMPLE_M
 from ctxdrive_sumo.routes.summary import summarize
 from ctxdrive_sumo.routes.target import TargetPointPlanner
-from ctxdrive_sumo.world.map import load_world
-
-
-@pytest.fixture(scope="module")
-def grid(grid_net):
-    return load_world(grid_net)
-
-
-@pytest.fixture(scope="module")
-def cross(cross_net):
-    return load_world(cross_net)
 
 
 def route(*pts, rid="r"):

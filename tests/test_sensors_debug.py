@@ -14,15 +14,9 @@ from ctxdrive_sumo.sensors.config import SensorConfig
 from ctxdrive_sumo.sensors.debug import VideoWriterCallback, compose_debug_frame, write_png
 from ctxdrive_sumo.sensors.suite import SensorSuite
 from ctxdrive_sumo.sim.snapshot import ActorKind
-from ctxdrive_sumo.world.map import load_world
 from tests.sensor_scenes import actor, ego, snapshot
 
 NAMES = ["bev", "rgb_left", "rgb_front", "rgb_right"]
-
-
-@pytest.fixture(scope="module")
-def world(straight_net):
-    return load_world(straight_net)
 
 
 @pytest.fixture(scope="module")

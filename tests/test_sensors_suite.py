@@ -10,13 +10,7 @@ from ctxdrive_sumo.sensors.config import RasterConfig, SensorConfig
 from ctxdrive_sumo.sensors.static_raster import RENDERER_VERSION, cache_path, load_static_raster, rasterize
 from ctxdrive_sumo.sensors.suite import SensorSuite, sensor_names
 from ctxdrive_sumo.sim.snapshot import ActorKind
-from ctxdrive_sumo.world.map import load_world
 from tests.sensor_scenes import actor, ego, snapshot
-
-
-@pytest.fixture(scope="module")
-def world(straight_net):
-    return load_world(straight_net)
 
 
 def test_unknown_name_lists_the_valid_ones(world, tmp_path):
