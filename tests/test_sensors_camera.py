@@ -12,7 +12,7 @@ from ctxdrive_sumo.frames import ego_to_world
 from ctxdrive_sumo.sensors.camera import camera_pose, project_world
 from ctxdrive_sumo.sensors.classes import CameraClass
 from ctxdrive_sumo.sensors.config import CameraConfig, SensorConfig, default_cameras
-from ctxdrive_sumo.sensors.geometry import clip_near
+from ctxdrive_sumo.sensors.polyfill import clip_near_into
 from ctxdrive_sumo.sensors.signals import light_strips
 from ctxdrive_sumo.sensors.suite import SensorSuite
 from ctxdrive_sumo.sim.snapshot import ActorKind
@@ -148,10 +148,12 @@ def test_wall_crossing_the_near_plane_is_clipped_not_mirrored(straight_suite):
 
 def test_clip_near_keeps_the_front_part():
     square = np.array([[-1.0, 0.0, -1.0], [1.0, 0.0, -1.0], [1.0, 0.0, 3.0], [-1.0, 0.0, 3.0]])
-    clipped = clip_near(square, 0.5)
+    out = np.zeros((10, 3))
+    n = clip_near_into(square, 4, 0.5, out)
+    clipped = out[:n]
     assert np.all(clipped[:, 2] >= 0.5 - 1e-12)
     assert sorted(map(tuple, clipped.round(9))) == [(-1, 0, 0.5), (-1, 0, 3), (1, 0, 0.5), (1, 0, 3)]
-    assert len(clip_near(square - [0, 0, 10], 0.5)) == 0
+    assert clip_near_into(square - [0, 0, 10], 4, 0.5, out) == 0
 
 
 def test_left_camera_looks_left(empty_world):

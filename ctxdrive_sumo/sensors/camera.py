@@ -21,13 +21,13 @@ painter's-order artefacts for interpenetrating boxes.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import cv2
 import numpy as np
 
 from ctxdrive_sumo.sensors.config import CameraConfig
-from ctxdrive_sumo.sensors.scene import ActorMeshes, FaceGrid, FaceSet, Lamps, light_structures, obstacle_faces
+from ctxdrive_sumo.sensors.scene import ActorFaces, FaceGrid, FaceSet, Lamps, light_structures, obstacle_faces
 from ctxdrive_sumo.sensors.signals import LightStrips
 from ctxdrive_sumo.sensors.static_raster import StaticRaster
 from ctxdrive_sumo.world.map import WorldMap
@@ -106,6 +106,7 @@ class CameraView:
     background: np.ndarray  # (H, W, 3) uint8 sky gradient; haze at and below the horizon
     bands: tuple[tuple[int, int, int, np.ndarray], ...]  # (row0, row1, mip level, K shifted up by row0)
     frustum: np.ndarray  # (4, 3) unit inward normals of the side planes (through the camera centre)
+    axes: np.ndarray  # (3, 7) camera-frame point -> (x, y, z, its distances to the 4 side planes)
     fog_rows: slice  # the ground rows (from ground_v0) with haze > 0
     fog_alpha: np.ndarray  # (R, 1, 1) haze factor of those rows
     depth_image: np.ndarray  # (H, W) float32 depth of an empty scene (ground, else max_depth_m)
@@ -138,7 +139,9 @@ def make_view(cfg: CameraConfig, texture_m_per_px: float) -> CameraView:
     fog_rows = slice(int(hazy[0]), int(hazy[-1]) + 1) if len(hazy) else slice(0, 0)
     fog_alpha = fog[v0:][fog_rows][:, None, None]
     depth_image = np.repeat(np.minimum(depth, cfg.max_depth_m).astype(np.float32)[:, None], w, axis=1)
-    return CameraView(cfg, horizon_v, v0, xn, yn, depth, background, bands, frustum, fog_rows, fog_alpha, depth_image)
+    axes = np.concatenate([np.eye(3), frustum.T], axis=1)
+    return CameraView(cfg, horizon_v, v0, xn, yn, depth, background, bands, frustum, axes, fog_rows, fog_alpha,
+                      depth_image)
 
 
 @dataclass(frozen=True, eq=False)
@@ -152,14 +155,15 @@ class CameraStatic:
     quads: FaceGrid  # obstacle sides, traffic-light structures
     caps: FaceGrid  # obstacle tops (non-convex polygons)
     lamps: Lamps
-    actors: ActorMeshes  # memoised actor meshes (results never depend on what is cached)
+    actors: ActorFaces  # the actor boxes (memoised colours: results never depend on what is cached)
+    memo: list = field(default_factory=list)  # the renderer's flat list of the near static faces
 
 
 def build_camera_static(world: WorldMap, raster: StaticRaster, strips: LightStrips) -> CameraStatic:
     sides, tops = obstacle_faces(world.obstacles)
     structures, lamps = light_structures(strips)
     return CameraStatic(raster, texture_pyramid(ground_texture(raster), raster.world_from_px_matrix()), strips,
-                        FaceGrid(FaceSet.concat([sides, structures])), FaceGrid(tops), lamps, ActorMeshes())
+                        FaceGrid(FaceSet.concat([sides, structures])), FaceGrid(tops), lamps, ActorFaces())
 
 
 @dataclass(frozen=True, eq=False)

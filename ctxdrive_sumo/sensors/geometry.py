@@ -1,4 +1,4 @@
-"""Small pure geometry helpers: polyline offsets, arc-length cuts, dashes, near-plane clipping.
+"""Small pure geometry helpers: polyline offsets, arc-length cuts, dashes.
 
 All 2-D inputs are (N, 2) float arrays in one metric frame (the world frame when
 called from the rasteriser); nothing here knows about images.
@@ -84,22 +84,3 @@ def end_frame(xy: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     d = xy[-1] - xy[-2]
     d = d / np.hypot(*d)
     return xy[-1].copy(), d, np.array([-d[1], d[0]])
-
-
-def clip_near(poly: np.ndarray, near_m: float) -> np.ndarray:
-    """Clip a planar polygon (K, 3) in camera coordinates to the half-space z >= near_m.
-
-    Sutherland-Hodgman against one plane: vertices behind are replaced by the points
-    where the edges cross the plane, so nothing is mirrored.  Returns (M, 3), M may be 0.
-    """
-    out = []
-    k = len(poly)
-    for i in range(k):
-        a, b = poly[i], poly[(i + 1) % k]
-        a_in, b_in = a[2] >= near_m, b[2] >= near_m
-        if a_in:
-            out.append(a)
-        if a_in != b_in:
-            t = (near_m - a[2]) / (b[2] - a[2])
-            out.append(a + t * (b - a))
-    return np.array(out) if out else np.zeros((0, 3))

@@ -10,12 +10,14 @@ Python's salted ``hash``.
 
 from __future__ import annotations
 
+import math
 import zlib
 from dataclasses import dataclass
 
+import cv2
+import numba
 import numpy as np
 
-from ctxdrive_sumo.frames import box_corners
 from ctxdrive_sumo.sensors.classes import CameraClass
 from ctxdrive_sumo.sensors.signals import LightStrips
 from ctxdrive_sumo.sim.snapshot import ActorKind, Actors
@@ -155,23 +157,6 @@ def id_colours(idents, palette: np.ndarray) -> np.ndarray:
 
 
 # ---------------------------------------------------------------------------------- prisms
-def _box_mesh(corners: np.ndarray, z0: float, z1: float, side_rgb, top_rgb, cls: int):
-    """Side and top faces of one vertical box, corners (4, 2) counter-clockwise: (verts (5, 4, 3),
-    normals (5, 3), unshaded colours (5, 3), classes (5,))."""
-    a, b = corners, np.roll(corners, -1, axis=0)
-    verts = np.empty((5, 4, 3))
-    for k, (xy, z) in enumerate(((a, z0), (b, z0), (b, z1), (a, z1))):
-        verts[:4, k, :2], verts[:4, k, 2] = xy, z
-    verts[4, :, :2], verts[4, :, 2] = corners, z1
-    edge = b - a
-    length = np.maximum(np.hypot(edge[:, 0], edge[:, 1]), 1e-9)
-    normals = np.zeros((5, 3))
-    normals[:4, 0], normals[:4, 1], normals[4, 2] = edge[:, 1] / length, -edge[:, 0] / length, 1.0
-    base = np.empty((5, 3))
-    base[:4], base[4] = side_rgb, top_rgb
-    return verts, normals, base, np.full(5, cls, np.uint8)
-
-
 def _ccw(footprint: np.ndarray) -> np.ndarray:
     fp = np.asarray(footprint, dtype=np.float64)[:, :2]
     if len(fp) > 3 and np.allclose(fp[0], fp[-1]):
@@ -219,6 +204,11 @@ def caps(footprints: list[np.ndarray], z1: list[float], rgb: list, classes: list
 
 
 # ---------------------------------------------------------------------------------- obstacles
+def _rectangle(footprint: np.ndarray) -> np.ndarray:
+    """The minimum-area rectangle (4, 2) around a footprint (n, 2)."""
+    return cv2.boxPoints(cv2.minAreaRect(np.asarray(footprint, dtype=np.float32)[:, :2])).astype(np.float64)
+
+
 _OBSTACLE_STYLE = {  # type -> (class, base colour or None for a per-id facade colour)
     "building": (CameraClass.BUILDING, None),
     "pole": (CameraClass.POLE, (130, 130, 130)),
@@ -231,8 +221,10 @@ _OBSTACLE_STYLE = {  # type -> (class, base colour or None for a per-id facade c
 def obstacle_faces(obstacles: tuple[Obstacle, ...]) -> tuple[FaceSet, FaceSet]:
     """(side quads, top caps) of every obstacle.  Unknown types are drawn as buildings.
 
-    A tree is a trunk (0.3 m square at the footprint's centroid, lower 35 %) under a
-    canopy (the footprint, upper 70 %), both VEGETATION.
+    Poles are drawn as boxes (the footprint's minimum-area rectangle): a round pole
+    would cost twice the faces for a few pixels.  A tree is a trunk (0.3 m square at
+    the footprint's centroid, lower 35 %) under a canopy (the footprint's rectangle,
+    upper 70 %), both VEGETATION.
     """
     sides, tops, top_z, top_rgb, top_cls = [], [], [], [], []
 
@@ -247,10 +239,11 @@ def obstacle_faces(obstacles: tuple[Obstacle, ...]) -> tuple[FaceSet, FaceSet]:
             trunk = c + np.array([[0.15, 0.15], [-0.15, 0.15], [-0.15, -0.15], [0.15, -0.15]])
             add(trunk, z0, z0 + 0.35 * ob.height_m, (95, 70, 45), CameraClass.VEGETATION)
             green = id_colour(ob.id, np.array([(60, 110, 40), (80, 120, 50), (50, 95, 45)], float))
-            add(ob.polygon, z0 + 0.3 * ob.height_m, z1, green, CameraClass.VEGETATION)
+            add(_rectangle(ob.polygon), z0 + 0.3 * ob.height_m, z1, green, CameraClass.VEGETATION)
             continue
         cls, rgb = _OBSTACLE_STYLE.get(ob.type, (CameraClass.BUILDING, None))
-        add(ob.polygon, z0, z1, id_colour(ob.id, FACADES) if rgb is None else rgb, cls)
+        fp = _rectangle(ob.polygon) if ob.type == "pole" else ob.polygon
+        add(fp, z0, z1, id_colour(ob.id, FACADES) if rgb is None else rgb, cls)
     return FaceSet.concat(sides), caps(tops, top_z, top_rgb, top_cls)
 
 
@@ -317,90 +310,120 @@ def _mast(strips: LightStrips, idx: list[int]) -> list[FaceSet]:
             ring_sides(arm, z + HEAD_TOP_M, z + ARM_TOP_M, (90, 90, 90), CameraClass.POLE)]
 
 
+_SLOT_CLASS = np.array([CameraClass.RED_LIGHT, CameraClass.YELLOW_LIGHT, CameraClass.GREEN_LIGHT], np.uint8)
+_SLOT_RGB = np.array([LAMP_ON[CameraClass(c)] for c in _SLOT_CLASS], np.uint8)
+
+
 def lamp_faces(lamps: Lamps, strip_cls: np.ndarray) -> FaceSet:
     """The lamps with the lit ones coloured: ``strip_cls`` (K,) BevClass per strip (0 = dark)."""
-    cls = lamps.faces.cls.copy()
-    rgb = lamps.faces.rgb.copy()
-    lit_cls = strip_cls[lamps.strip]
-    want = np.array([CameraClass.RED_LIGHT, CameraClass.YELLOW_LIGHT, CameraClass.GREEN_LIGHT])[lamps.slot]
-    on = lit_cls == want
-    cls[on] = want[on]
-    rgb[on] = np.array([LAMP_ON[CameraClass(c)] for c in want[on]], dtype=np.uint8).reshape(-1, 3)
     f = lamps.faces
+    want = _SLOT_CLASS[lamps.slot]
+    on = strip_cls[lamps.strip] == want
+    cls = np.where(on, want, f.cls).astype(np.uint8)
+    rgb = np.where(on[:, None], _SLOT_RGB[lamps.slot], f.rgb).astype(np.uint8)
     return FaceSet(f.verts, f.normal, f.centre, f.radius, rgb, cls, True)
 
 
 # ---------------------------------------------------------------------------------- actors
-@dataclass(frozen=True, eq=False)
-class _ActorMesh:
-    """One actor's faces in its own frame: centre at the origin, heading +x, z up from the ground contact."""
-
-    verts: np.ndarray  # (F, 4, 3)
-    normal: np.ndarray  # (F, 3)
-    base_rgb: np.ndarray  # (F, 3) unshaded
-    cls: np.ndarray  # (F,) uint8
-    centre: np.ndarray  # (F, 3)
-    radius: np.ndarray  # (F,)
+_CAR, _PED = int(ActorKind.CAR), int(ActorKind.PEDESTRIAN)  # plain ints for the compiled code
+_CAR_CLASS, _PED_CLASS = int(CameraClass.CAR), int(CameraClass.PEDESTRIAN)
 
 
-def actor_mesh(actor_id: str, kind: int, length: float, width: float, height: float) -> _ActorMesh:
-    """Cars: a body and a glass cabin; other vehicles: one box; pedestrians: an upright box of at
-    least 0.3 x 0.4 m.  Classes CAR / PEDESTRIAN; body colour from the id."""
-    ped = kind == ActorKind.PEDESTRIAN
-    if ped:
-        length, width = max(length, 0.3), max(width, 0.4)
-    colour = id_colour(actor_id, CLOTHES if ped else CAR_COLOURS)
-    cls = CameraClass.PEDESTRIAN if ped else CameraClass.CAR
-    car = kind == ActorKind.CAR
-    body_top = (0.55 if car else 1.0) * height
-    parts = [_box_mesh(box_corners((0.0, 0.0), 0.0, length, width)[0], 0.0, body_top, colour, colour, cls)]
-    if car:
-        cab = box_corners((-0.1 * length, 0.0), 0.0, 0.5 * length, 0.9 * width)[0]
-        parts.append(_box_mesh(cab, body_top, height, np.array(GLASS, float), colour, cls))
-    verts, normal, base, classes = (np.concatenate(col) for col in zip(*parts))
-    centre = verts.mean(axis=1)
-    radius = np.linalg.norm(verts - centre[:, None], axis=2).max(axis=1)
-    return _ActorMesh(verts, normal, base, classes, centre, radius)
+@numba.njit(cache=True, nogil=True)
+def _actor_boxes(boxes: np.ndarray, colour: np.ndarray, glass: np.ndarray, sun: np.ndarray, ambient: float):
+    """The faces of all actors: ``boxes`` (N, 10) rows of :attr:`Actors.boxes`, ``colour`` (N, 3)
+    their base colours.  Returns (verts (F, 4, 3), normal, centre, radius, shaded rgb, cls); see
+    :func:`actor_faces` for the shapes."""
+    n_face = 0
+    for a in range(len(boxes)):
+        n_face += 10 if int(boxes[a, 9]) == _CAR else 5
+    verts = np.empty((n_face, 4, 3))
+    normal = np.zeros((n_face, 3))
+    centre = np.empty((n_face, 3))
+    radius = np.empty(n_face)
+    rgb = np.empty((n_face, 3), np.uint8)
+    cls = np.empty(n_face, np.uint8)
+    local = np.empty((4, 2))
+    f = 0
+    for a in range(len(boxes)):
+        x, y, yaw, length, width, z, height = boxes[a, 0], boxes[a, 1], boxes[a, 2], boxes[a, 3], boxes[a, 4], \
+            boxes[a, 5], boxes[a, 6]
+        kind = int(boxes[a, 9])
+        c, s = math.cos(yaw), math.sin(yaw)
+        if kind == _PED:
+            length, width = max(length, 0.3), max(width, 0.4)
+        label = _PED_CLASS if kind == _PED else _CAR_CLASS
+        body_top = (0.55 if kind == _CAR else 1.0) * height
+        for part in range(2 if kind == _CAR else 1):
+            if part == 0:  # the body
+                mx, hl, hw, z0, z1 = 0.0, 0.5 * length, 0.5 * width, 0.0, body_top
+            else:  # a car's glass cabin
+                mx, hl, hw, z0, z1 = -0.1 * length, 0.25 * length, 0.45 * width, body_top, height
+            # corners counter-clockwise from the front left, as frames.box_corners
+            local[0, 0], local[0, 1], local[1, 0], local[1, 1] = mx + hl, hw, mx - hl, hw
+            local[2, 0], local[2, 1], local[3, 0], local[3, 1] = mx - hl, -hw, mx + hl, -hw
+            for k in range(5):
+                if k < 4:  # side k: corners k, k + 1 from z0 up to z1
+                    ax, ay, bx, by = local[k, 0], local[k, 1], local[(k + 1) % 4, 0], local[(k + 1) % 4, 1]
+                    quad = ((ax, ay, z0), (bx, by, z0), (bx, by, z1), (ax, ay, z1))
+                    ex, ey = bx - ax, by - ay
+                    norm = max(math.sqrt(ex * ex + ey * ey), 1e-9)
+                    nx, ny, nz = ey / norm, -ex / norm, 0.0
+                    base = glass if part == 1 else colour[a]
+                else:  # the top
+                    quad = ((local[0, 0], local[0, 1], z1), (local[1, 0], local[1, 1], z1),
+                            (local[2, 0], local[2, 1], z1), (local[3, 0], local[3, 1], z1))
+                    nx, ny, nz = 0.0, 0.0, 1.0
+                    base = colour[a]
+                mxl = myl = mzl = 0.0
+                for i in range(4):
+                    mxl += 0.25 * quad[i][0]
+                    myl += 0.25 * quad[i][1]
+                    mzl += 0.25 * quad[i][2]
+                r = 0.0
+                for i in range(4):
+                    px, py, pz = quad[i]
+                    r = max(r, math.sqrt((px - mxl) ** 2 + (py - myl) ** 2 + (pz - mzl) ** 2))
+                    verts[f, i, 0], verts[f, i, 1], verts[f, i, 2] = px * c - py * s + x, px * s + py * c + y, pz + z
+                centre[f, 0], centre[f, 1], centre[f, 2] = mxl * c - myl * s + x, mxl * s + myl * c + y, mzl + z
+                radius[f] = r
+                wnx, wny = nx * c - ny * s, nx * s + ny * c
+                normal[f, 0], normal[f, 1], normal[f, 2] = wnx, wny, nz
+                light = ambient + (1.0 - ambient) * min(max(wnx * sun[0] + wny * sun[1] + nz * sun[2], 0.0), 1.0)
+                for ch in range(3):
+                    rgb[f, ch] = np.uint8(min(max(base[ch] * light, 0.0), 255.0))
+                cls[f] = label
+                f += 1
+    return verts, normal, centre, radius, rgb, cls
 
 
-class ActorMeshes:
-    """Actor faces for the cameras: each actor's mesh is built once (memoised by id and size)
-    and only posed per frame, a handful of array operations for all actors together."""
+class ActorFaces:
+    """Actor faces for the cameras: cars are a body and a glass cabin, other vehicles one box,
+    pedestrians an upright box of at least 0.3 x 0.4 m (classes CAR / PEDESTRIAN), built for all
+    actors in one compiled call.  Body colours come from the ids (memoised; results never
+    depend on what is cached)."""
 
     MAX_CACHED = 4096
 
     def __init__(self):
-        self._meshes: dict[tuple, _ActorMesh] = {}
+        self._colours: dict[tuple[str, bool], np.ndarray] = {}
 
-    def _mesh(self, key: tuple) -> _ActorMesh:
-        mesh = self._meshes.get(key)
-        if mesh is None:
-            if len(self._meshes) >= self.MAX_CACHED:
-                self._meshes.clear()
-            mesh = self._meshes[key] = actor_mesh(*key)
-        return mesh
+    def _colour(self, actor_id: str, pedestrian: bool) -> np.ndarray:
+        key = (actor_id, pedestrian)
+        rgb = self._colours.get(key)
+        if rgb is None:
+            if len(self._colours) >= self.MAX_CACHED:
+                self._colours.clear()
+            rgb = self._colours[key] = id_colour(actor_id, CLOTHES if pedestrian else CAR_COLOURS)
+        return rgb
 
     def faces(self, actors: Actors) -> FaceSet:
-        """World-frame faces of all actors (see :func:`actor_mesh`)."""
+        """World-frame faces of all actors."""
         if not len(actors):
             return empty_faces()
-        meshes = [self._mesh(key) for key in zip(actors.ids, actors.kind.tolist(), actors.length.tolist(),
-                                                 actors.width.tolist(), actors.height.tolist())]
-        counts = [len(m.cls) for m in meshes]
-        verts, normal, base, cls, centre, radius = (np.concatenate(col) for col in zip(
-            *((m.verts, m.normal, m.base_rgb, m.cls, m.centre, m.radius) for m in meshes)))
-        c, s = np.repeat(np.cos(actors.yaw), counts), np.repeat(np.sin(actors.yaw), counts)
-        offset = np.repeat(np.c_[actors.xy, actors.z], counts, axis=0)
-        normal = _yaw_then_shift(normal, c, s, np.zeros(3))
-        return FaceSet(_yaw_then_shift(verts, c[:, None], s[:, None], offset[:, None]), normal,
-                       _yaw_then_shift(centre, c, s, offset), radius, shade(base, normal), cls, True)
+        boxes = np.array(actors.boxes, dtype=np.float64)
+        colour = np.array([self._colour(i, b[9] == ActorKind.PEDESTRIAN) for i, b in zip(actors.ids, actors.boxes)])
+        return FaceSet(*_actor_boxes(boxes, colour, _GLASS, SUN_DIR, AMBIENT), True)
 
 
-def _yaw_then_shift(p: np.ndarray, c, s, offset) -> np.ndarray:
-    """Points (..., 3) rotated about z by the angle with cosine ``c`` and sine ``s``, then shifted by
-    ``offset`` (all broadcasting against p[..., 0])."""
-    out = np.empty_like(p)
-    out[..., 0] = p[..., 0] * c - p[..., 1] * s + offset[..., 0]
-    out[..., 1] = p[..., 0] * s + p[..., 1] * c + offset[..., 1]
-    out[..., 2] = p[..., 2] + offset[..., 2]
-    return out
+_GLASS = np.array(GLASS, dtype=np.float64)

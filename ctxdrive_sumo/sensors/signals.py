@@ -98,14 +98,14 @@ def light_strips(world: WorldMap) -> LightStrips:
 
 def state_class(tls_states: Mapping[str, str], links: tuple[tuple[str, int], ...]) -> int:
     """The BevClass a strip shows for these link states (most restrictive), 0 when unknown/off."""
-    best = 0
+    best, rank = 0, 0
     for tls_id, index in links:
         state = tls_states.get(tls_id)
         if state is None or index >= len(state):
             continue
         cls = _STATE_CLASS.get(state[index])
-        if cls is not None and (best == 0 or _RESTRICTIVENESS[cls] > _RESTRICTIVENESS[BevClass(best)]):
-            best = int(cls)
+        if cls is not None and _RESTRICTIVENESS[cls] > rank:
+            best, rank = int(cls), _RESTRICTIVENESS[cls]
     return best
 
 
