@@ -21,13 +21,10 @@ import numpy as np
 from ctxdrive_sumo.frames import box_corners
 from ctxdrive_sumo.sensors.classes import BevClass
 from ctxdrive_sumo.sensors.config import BevConfig
+from ctxdrive_sumo.sensors.polyfill import fill_convex_centres
 from ctxdrive_sumo.sensors.signals import LightStrips, strip_classes
 from ctxdrive_sumo.sensors.static_raster import StaticRaster
 from ctxdrive_sumo.sim.snapshot import ActorKind, WorldSnapshot
-
-_SHIFT = 4
-_SCALE = float(1 << _SHIFT)
-
 
 # ---------------------------------------------------------------------------------- frames
 def ego_to_bev_px(points_ego, cfg: BevConfig) -> np.ndarray:
@@ -83,17 +80,6 @@ def warp_static(raster: StaticRaster, ego_xy, ego_yaw_rad: float, cfg: BevConfig
                           borderValue=0)
 
 
-def _fill_polys(image: np.ndarray, polys_px: np.ndarray, values) -> None:
-    """Fill convex polygons (K, M, 2) (BEV px) with per-polygon values (K,), in order.
-
-    OpenCV fills every pixel the outline touches, so callers inset their polygons by
-    half a pixel; a pixel is then drawn about when its centre lies inside.
-    """
-    fixed = np.rint(polys_px * _SCALE).astype(np.int32)
-    for poly, value in zip(fixed, values):
-        cv2.fillConvexPoly(image, poly, int(value), lineType=cv2.LINE_8, shift=_SHIFT)
-
-
 def draw_lights(image: np.ndarray, strips: LightStrips, snapshot: WorldSnapshot, cfg: BevConfig) -> None:
     """Draw the stop-line strips of lights in ``snapshot.tls_states`` onto ``image`` in place."""
     if not len(strips) or not snapshot.tls_states:
@@ -106,9 +92,9 @@ def draw_lights(image: np.ndarray, strips: LightStrips, snapshot: WorldSnapshot,
         return
     classes = strip_classes(strips, snapshot.tls_states, which)
     lit = classes > 0
-    polys = strips.polygons(cfg.light_strip_m, inset_m=0.5 * cfg.m_per_px)[which[lit]]
+    polys = strips.polygons(cfg.light_strip_m)[which[lit]]
     m = bev_from_world_matrix(ego.xy, ego.yaw, cfg)
-    _fill_polys(image, polys @ m[:2, :2].T + m[:2, 2], classes[lit])
+    fill_convex_centres(image, polys @ m[:2, :2].T + m[:2, 2], classes[lit])
 
 
 def draw_actors(image: np.ndarray, snapshot: WorldSnapshot, cfg: BevConfig) -> None:
@@ -128,12 +114,11 @@ def draw_actors(image: np.ndarray, snapshot: WorldSnapshot, cfg: BevConfig) -> N
         return
     peds = kind[keep] == ActorKind.PEDESTRIAN
     order = np.argsort(peds, kind="stable")  # vehicles first, pedestrians on top
-    inset = cfg.m_per_px  # cv2 fills every pixel an edge touches: shrink by half a pixel per side
-    corners = box_corners(xy[keep], yaw[keep], np.maximum(np.maximum(length[keep], cfg.min_box_m) - inset, 1e-3),
-                          np.maximum(np.maximum(width[keep], cfg.min_box_m) - inset, 1e-3))[order]
+    corners = box_corners(xy[keep], yaw[keep], np.maximum(length[keep], cfg.min_box_m),
+                          np.maximum(width[keep], cfg.min_box_m))[order]
     m = bev_from_world_matrix(ego.xy, ego.yaw, cfg)
-    values = np.where(peds[order], BevClass.PEDESTRIAN, BevClass.CAR)
-    _fill_polys(image, corners @ m[:2, :2].T + m[:2, 2], values)
+    values = np.where(peds[order], BevClass.PEDESTRIAN, BevClass.CAR).astype(np.uint8)
+    fill_convex_centres(image, corners @ m[:2, :2].T + m[:2, 2], values)
 
 
 def render_bev(static: BevStatic, snapshot: WorldSnapshot, cfg: BevConfig) -> np.ndarray:

@@ -54,8 +54,10 @@ def ground_texture(raster: StaticRaster, seed: int = 7) -> np.ndarray:
     return np.clip(tex, 0, 255).astype(np.uint8)
 
 
-#: coarsest mip level of the ground texture (level L has 2**L times the raster's metres per pixel)
-MAX_MIP_LEVEL = 3
+#: coarsest mip level of the ground texture (level L has 2**L times the raster's metres per pixel).
+#: The rows that would want coarser levels lie within a few rows of the horizon, under the haze,
+#: and every band of rows costs one more warp call (~10 us, as much as 50 rows of pixels).
+MAX_MIP_LEVEL = 1
 
 
 def texture_pyramid(texture: np.ndarray, world_from_px: np.ndarray,
@@ -106,9 +108,9 @@ class CameraView:
     background: np.ndarray  # (H, W, 3) uint8 sky gradient; haze at and below the horizon
     bands: tuple[tuple[int, int, int, np.ndarray], ...]  # (row0, row1, mip level, K shifted up by row0)
     frustum: np.ndarray  # (4, 3) unit inward normals of the side planes (through the camera centre)
-    axes: np.ndarray  # (3, 7) camera-frame point -> (x, y, z, its distances to the 4 side planes)
     fog_rows: slice  # the ground rows (from ground_v0) with haze > 0
-    fog_alpha: np.ndarray  # (R, 1, 1) haze factor of those rows
+    fog_weights: tuple[np.ndarray, np.ndarray, np.ndarray]  # those rows' (1 - haze, haze) (R, W) float32,
+    # and the haze colour (R, W, 3) uint8, for cv2.blendLinear
     depth_image: np.ndarray  # (H, W) float32 depth of an empty scene (ground, else max_depth_m)
 
 
@@ -137,10 +139,10 @@ def make_view(cfg: CameraConfig, texture_m_per_px: float) -> CameraView:
     frustum /= np.linalg.norm(frustum, axis=1, keepdims=True)
     hazy = np.flatnonzero(fog[v0:] > 0)  # contiguous: the haze grows towards the horizon
     fog_rows = slice(int(hazy[0]), int(hazy[-1]) + 1) if len(hazy) else slice(0, 0)
-    fog_alpha = fog[v0:][fog_rows][:, None, None]
+    haze = np.repeat(fog[v0:][fog_rows].astype(np.float32)[:, None], w, axis=1)
+    fog_weights = (1.0 - haze, haze, np.full((len(haze), w, 3), HAZE, np.uint8))
     depth_image = np.repeat(np.minimum(depth, cfg.max_depth_m).astype(np.float32)[:, None], w, axis=1)
-    axes = np.concatenate([np.eye(3), frustum.T], axis=1)
-    return CameraView(cfg, horizon_v, v0, xn, yn, depth, background, bands, frustum, axes, fog_rows, fog_alpha,
+    return CameraView(cfg, horizon_v, v0, xn, yn, depth, background, bands, frustum, fog_rows, fog_weights,
                       depth_image)
 
 

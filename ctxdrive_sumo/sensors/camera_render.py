@@ -72,8 +72,9 @@ def _ground(static: CameraStatic, view: CameraView, pose: CameraPose, ground_z: 
     cfg = view.cfg
     w, h, v0 = cfg.crop_width_px, cfg.crop_height_px, view.ground_v0
     out = {}
-    if "rgb" in outputs:
-        out["rgb"] = view.background.copy()
+    if "rgb" in outputs:  # the sky; the warps below write every ground pixel
+        out["rgb"] = np.empty_like(view.background)
+        out["rgb"][:v0] = view.background[:v0]
     if "semantic" in outputs:
         out["semantic"] = np.full((h, w), CameraClass.SKY, dtype=np.uint8)
     if "depth" in outputs:
@@ -89,8 +90,8 @@ def _ground(static: CameraStatic, view: CameraView, pose: CameraPose, ground_z: 
                                 flags=cv2.INTER_LINEAR, borderMode=cv2.BORDER_CONSTANT, borderValue=TERRAIN)
         hazy = out["rgb"][v0:][view.fog_rows]
         if len(hazy):
-            a = view.fog_alpha
-            hazy[:] = (hazy * (1.0 - a) + HAZE * a).astype(np.uint8)
+            keep, haze, colour = view.fog_weights
+            cv2.blendLinear(hazy, colour, keep, haze, dst=hazy)
     if "semantic" in outputs:
         k = view.bands[0][3]  # the first band starts at ground_v0; level 0 is on the raster's pixel grid
         cv2.warpPerspective(static.raster.classes, k @ plane @ static.textures[0][1], (w, h - v0),

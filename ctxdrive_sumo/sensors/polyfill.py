@@ -207,3 +207,28 @@ def paint_faces(verts: np.ndarray, start: np.ndarray, convex: np.ndarray, order:
                         den = nx * (x - cx) / focal + base
                         z = plane_d[j] / den if abs(den) > 1e-12 else max_depth
                         depth_img[y, x] = min(max(z, near), max_depth)
+
+
+@numba.njit(cache=True, nogil=True)
+def fill_convex_centres(image: np.ndarray, polys: np.ndarray, values: np.ndarray) -> None:
+    """Fill convex polygons ``polys`` (K, M, 2) (pixel coordinates, integers at pixel centres) with
+    ``values`` (K,), in order, into ``image`` (H, W): a pixel is filled when its centre lies inside
+    (closed edges), so a polygon's area in pixels matches its area in the plane."""
+    h, w = image.shape
+    for j in range(len(polys)):
+        p, n = polys[j], polys.shape[1]
+        y0, y1 = np.inf, -np.inf
+        for i in range(n):
+            y0, y1 = min(y0, p[i, 1]), max(y1, p[i, 1])
+        for y in range(max(int(math.ceil(y0)), 0), min(int(math.floor(y1)), h - 1) + 1):
+            lo, hi = np.inf, -np.inf
+            for i in range(n):
+                ax, ay, bx, by = p[i, 0], p[i, 1], p[(i + 1) % n, 0], p[(i + 1) % n, 1]
+                if ay == by:
+                    if ay == y:
+                        lo, hi = min(lo, ax, bx), max(hi, ax, bx)
+                elif min(ay, by) <= y <= max(ay, by):
+                    x = ax + (y - ay) / (by - ay) * (bx - ax)
+                    lo, hi = min(lo, x), max(hi, x)
+            for x in range(max(int(math.ceil(lo)), 0), min(int(math.floor(hi)), w - 1) + 1):
+                image[y, x] = values[j]

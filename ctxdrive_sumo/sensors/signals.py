@@ -61,12 +61,11 @@ class LightStrips:
     def __len__(self) -> int:
         return len(self.lane_ids)
 
-    def polygons(self, length_m: float, inset_m: float = 0.0) -> np.ndarray:
-        """(K, 4, 2) strip rectangles from the stop line back ``length_m`` along the lane,
-        each side moved inwards by ``inset_m``."""
-        back = self.heading * max(length_m - inset_m, 1e-3)
-        side = self.left * np.maximum(self.half_width_m - inset_m, 1e-3)[:, None]
-        s = self.stop_xy - self.heading * inset_m
+    def polygons(self, length_m: float) -> np.ndarray:
+        """(K, 4, 2) strip rectangles from the stop line back ``length_m`` along the lane."""
+        back = self.heading * length_m
+        side = self.left * self.half_width_m[:, None]
+        s = self.stop_xy
         return np.stack([s + side, s + side - back, s - side - back, s - side], axis=1)
 
 
