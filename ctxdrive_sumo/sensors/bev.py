@@ -13,7 +13,7 @@ centres.  u = ego_u - y_ego / m_per_px, v = ego_v - x_ego / m_per_px.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import cv2
 import numpy as np
@@ -69,6 +69,13 @@ class BevStatic:
 
     raster: StaticRaster
     strips: LightStrips
+    _strip_polys: dict = field(default_factory=dict, repr=False)  # strip length m -> (K, 4, 2) rectangles
+
+    def strip_polygons(self, length_m: float) -> np.ndarray:
+        polys = self._strip_polys.get(length_m)
+        if polys is None:
+            polys = self._strip_polys[length_m] = self.strips.polygons(length_m)
+        return polys
 
 
 def warp_static(raster: StaticRaster, ego_xy, ego_yaw_rad: float, cfg: BevConfig) -> np.ndarray:
@@ -80,8 +87,9 @@ def warp_static(raster: StaticRaster, ego_xy, ego_yaw_rad: float, cfg: BevConfig
                           borderValue=0)
 
 
-def draw_lights(image: np.ndarray, strips: LightStrips, snapshot: WorldSnapshot, cfg: BevConfig) -> None:
+def draw_lights(image: np.ndarray, static: BevStatic, snapshot: WorldSnapshot, cfg: BevConfig) -> None:
     """Draw the stop-line strips of lights in ``snapshot.tls_states`` onto ``image`` in place."""
+    strips = static.strips
     if not len(strips) or not snapshot.tls_states:
         return
     ego = snapshot.ego
@@ -92,7 +100,7 @@ def draw_lights(image: np.ndarray, strips: LightStrips, snapshot: WorldSnapshot,
         return
     classes = strip_classes(strips, snapshot.tls_states, which)
     lit = classes > 0
-    polys = strips.polygons(cfg.light_strip_m)[which[lit]]
+    polys = static.strip_polygons(cfg.light_strip_m)[which[lit]]
     m = bev_from_world_matrix(ego.xy, ego.yaw, cfg)
     fill_convex_centres(image, polys @ m[:2, :2].T + m[:2, 2], classes[lit])
 
@@ -124,6 +132,6 @@ def draw_actors(image: np.ndarray, snapshot: WorldSnapshot, cfg: BevConfig) -> N
 def render_bev(static: BevStatic, snapshot: WorldSnapshot, cfg: BevConfig) -> np.ndarray:
     """The BEV semantic map (H, W) uint8 of :class:`BevClass` for ``snapshot``; a pure function."""
     image = warp_static(static.raster, snapshot.ego.xy, snapshot.ego.yaw, cfg)
-    draw_lights(image, static.strips, snapshot, cfg)
+    draw_lights(image, static, snapshot, cfg)
     draw_actors(image, snapshot, cfg)
     return image

@@ -27,7 +27,8 @@ import cv2
 import numpy as np
 
 from ctxdrive_sumo.sensors.config import CameraConfig
-from ctxdrive_sumo.sensors.scene import ActorFaces, FaceGrid, FaceSet, Lamps, light_structures, obstacle_faces
+from ctxdrive_sumo.sensors.scene import (ActorFaces, FaceBuffer, FaceGrid, FaceSet, Lamps, light_structures,
+                                         obstacle_faces)
 from ctxdrive_sumo.sensors.signals import LightStrips
 from ctxdrive_sumo.sensors.static_raster import StaticRaster
 from ctxdrive_sumo.world.map import WorldMap
@@ -158,7 +159,7 @@ class CameraStatic:
     caps: FaceGrid  # obstacle tops (non-convex polygons)
     lamps: Lamps
     actors: ActorFaces  # the actor boxes (memoised colours: results never depend on what is cached)
-    memo: list = field(default_factory=list)  # the renderer's flat list of the near static faces
+    buffer: FaceBuffer = field(default_factory=FaceBuffer)  # the renderer's reused face list
 
 
 def build_camera_static(world: WorldMap, raster: StaticRaster, strips: LightStrips) -> CameraStatic:

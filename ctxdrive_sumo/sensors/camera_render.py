@@ -14,8 +14,7 @@ sit at one point and differ only in yaw:
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
-from typing import Mapping, Sequence
+from typing import Mapping
 
 import cv2
 import numpy as np
@@ -23,48 +22,11 @@ import numpy as np
 from ctxdrive_sumo.sensors.camera import HAZE, TERRAIN, CameraPose, CameraStatic, CameraView, camera_pose
 from ctxdrive_sumo.sensors.classes import CameraClass
 from ctxdrive_sumo.sensors.polyfill import cull_and_sort, paint_faces
-from ctxdrive_sumo.sensors.scene import FaceSet, empty_faces, lamp_faces
+from ctxdrive_sumo.sensors.scene import Faces, lamp_faces
 from ctxdrive_sumo.sensors.signals import strip_classes
 from ctxdrive_sumo.sim.snapshot import WorldSnapshot
 
 _LAMP_BIAS_M = -0.5  # lamps sort 0.5 m nearer than they are, so they are drawn over their housing
-
-
-@dataclass(frozen=True, eq=False)
-class Faces:
-    """Faces as one flat list, the compiled kernels' input: face j has the vertices
-    ``verts[start[j]:start[j + 1]]`` (world, m) and ``normal``, ``centre``, ``radius`` (bounding
-    sphere), ``rgb`` (uint8), ``cls``, ``convex`` and ``bias`` (m added to its sort distance)."""
-
-    verts: np.ndarray  # (V, 3)
-    start: np.ndarray  # (F + 1,) int64
-    normal: np.ndarray  # (F, 3)
-    centre: np.ndarray  # (F, 3)
-    radius: np.ndarray  # (F,)
-    rgb: np.ndarray  # (F, 3) uint8
-    cls: np.ndarray  # (F,) uint8
-    convex: np.ndarray  # (F,) bool
-    bias: np.ndarray  # (F,)
-
-    def __len__(self) -> int:
-        return len(self.radius)
-
-    @classmethod
-    def of(cls, sets: Sequence[tuple[FaceSet, float]]) -> "Faces":
-        """Face sets (each with its sort bias) as one list, in the order given."""
-        sets = [(fs, b) for fs, b in sets if len(fs)] or [(empty_faces(), 0.0)]
-        sizes = np.concatenate([np.full(len(fs), fs.verts.shape[1]) for fs, _ in sets])
-        return cls(np.concatenate([fs.verts.reshape(-1, 3) for fs, _ in sets]), np.r_[0, np.cumsum(sizes)],
-                   *(np.concatenate([getattr(fs, f) for fs, _ in sets]) for f in ("normal", "centre", "radius",
-                                                                                 "rgb", "cls")),
-                   np.concatenate([np.full(len(fs), fs.convex) for fs, _ in sets]),
-                   np.concatenate([np.full(len(fs), b, dtype=np.float64) for fs, b in sets]))
-
-    def __add__(self, other: "Faces") -> "Faces":
-        start = np.r_[self.start, other.start[1:] + self.start[-1]]
-        return Faces(np.concatenate([self.verts, other.verts]), start,
-                     *(np.concatenate([getattr(self, f), getattr(other, f)])
-                       for f in ("normal", "centre", "radius", "rgb", "cls", "convex", "bias")))
 
 
 def _ground(static: CameraStatic, view: CameraView, pose: CameraPose, ground_z: float, outputs) -> dict:
@@ -108,22 +70,15 @@ def frame_faces(static: CameraStatic, snapshot: WorldSnapshot, far_m: float) -> 
     and tops, traffic-light structures; memoised while the ego stays near), the lamps lit by the
     lights' states, and the actor boxes."""
     ego = snapshot.ego
-    quads, caps = static.quads.near_cached(ego.xy, far_m), static.caps.near_cached(ego.xy, far_m)
-    memo = static.memo
-    if not memo or memo[0] is not quads or memo[1] is not caps:
-        memo[:] = [quads, caps, Faces.of([(quads, 0.0), (caps, 0.0), (static.lamps.faces, _LAMP_BIAS_M)])]
-    faces = memo[2]
+    lamps = static.lamps.faces
     strips = static.strips
     if len(strips) and snapshot.tls_states:
         near = np.flatnonzero(np.hypot(*(strips.stop_xy - ego.xy).T) <= far_m)
         cls = np.zeros(len(strips), np.uint8)
         cls[near] = strip_classes(strips, snapshot.tls_states, near)
-        lamps = lamp_faces(static.lamps, cls)  # the lamps are the last faces of the static list
-        n = len(faces) - len(lamps)
-        faces = replace(faces, rgb=np.concatenate([faces.rgb[:n], lamps.rgb]),
-                        cls=np.concatenate([faces.cls[:n], lamps.cls]))
-    actors = static.actors.faces(snapshot.actors)
-    return faces + Faces.of([(actors, 0.0)]) if len(actors) else faces
+        lamps = lamp_faces(static.lamps, cls)
+    return static.buffer.frame(static.quads.near_cached(ego.xy, far_m), static.caps.near_cached(ego.xy, far_m),
+                               lamps, _LAMP_BIAS_M, snapshot.actors, static.actors)
 
 
 def render_cameras(static: CameraStatic, views: Mapping[str, CameraView], snapshot: WorldSnapshot,

@@ -330,21 +330,13 @@ _CAR_CLASS, _PED_CLASS = int(CameraClass.CAR), int(CameraClass.PEDESTRIAN)
 
 
 @numba.njit(cache=True, nogil=True)
-def _actor_boxes(boxes: np.ndarray, colour: np.ndarray, glass: np.ndarray, sun: np.ndarray, ambient: float):
-    """The faces of all actors: ``boxes`` (N, 10) rows of :attr:`Actors.boxes`, ``colour`` (N, 3)
-    their base colours.  Returns (verts (F, 4, 3), normal, centre, radius, shaded rgb, cls); see
-    :func:`actor_faces` for the shapes."""
-    n_face = 0
-    for a in range(len(boxes)):
-        n_face += 10 if int(boxes[a, 9]) == _CAR else 5
-    verts = np.empty((n_face, 4, 3))
-    normal = np.zeros((n_face, 3))
-    centre = np.empty((n_face, 3))
-    radius = np.empty(n_face)
-    rgb = np.empty((n_face, 3), np.uint8)
-    cls = np.empty(n_face, np.uint8)
+def _actor_boxes(boxes: np.ndarray, colour: np.ndarray, glass: np.ndarray, sun: np.ndarray, ambient: float,
+                 f: int, verts: np.ndarray, start: np.ndarray, normal: np.ndarray, centre: np.ndarray,
+                 radius: np.ndarray, rgb: np.ndarray, cls: np.ndarray, convex: np.ndarray, bias: np.ndarray) -> int:
+    """Write the faces of all actors into the flat face arrays (see :class:`Faces`) from face ``f``
+    on: ``boxes`` (N, 10) rows of :attr:`Actors.boxes`, ``colour`` (N, 3) their base colours.
+    Returns the face count after them."""
     local = np.empty((4, 2))
-    f = 0
     for a in range(len(boxes)):
         x, y, yaw, length, width, z, height = boxes[a, 0], boxes[a, 1], boxes[a, 2], boxes[a, 3], boxes[a, 4], \
             boxes[a, 5], boxes[a, 6]
@@ -384,7 +376,8 @@ def _actor_boxes(boxes: np.ndarray, colour: np.ndarray, glass: np.ndarray, sun: 
                 for i in range(4):
                     px, py, pz = quad[i]
                     r = max(r, math.sqrt((px - mxl) ** 2 + (py - myl) ** 2 + (pz - mzl) ** 2))
-                    verts[f, i, 0], verts[f, i, 1], verts[f, i, 2] = px * c - py * s + x, px * s + py * c + y, pz + z
+                    v = start[f] + i
+                    verts[v, 0], verts[v, 1], verts[v, 2] = px * c - py * s + x, px * s + py * c + y, pz + z
                 centre[f, 0], centre[f, 1], centre[f, 2] = mxl * c - myl * s + x, mxl * s + myl * c + y, mzl + z
                 radius[f] = r
                 wnx, wny = nx * c - ny * s, nx * s + ny * c
@@ -392,9 +385,10 @@ def _actor_boxes(boxes: np.ndarray, colour: np.ndarray, glass: np.ndarray, sun: 
                 light = ambient + (1.0 - ambient) * min(max(wnx * sun[0] + wny * sun[1] + nz * sun[2], 0.0), 1.0)
                 for ch in range(3):
                     rgb[f, ch] = np.uint8(min(max(base[ch] * light, 0.0), 255.0))
-                cls[f] = label
+                cls[f], convex[f], bias[f] = label, True, 0.0
+                start[f + 1] = start[f] + 4
                 f += 1
-    return verts, normal, centre, radius, rgb, cls
+    return f
 
 
 class ActorFaces:
@@ -417,13 +411,90 @@ class ActorFaces:
             rgb = self._colours[key] = id_colour(actor_id, CLOTHES if pedestrian else CAR_COLOURS)
         return rgb
 
-    def faces(self, actors: Actors) -> FaceSet:
-        """World-frame faces of all actors."""
+    @staticmethod
+    def count(actors: Actors) -> int:
+        """How many faces :meth:`write` adds for ``actors``."""
+        return sum(10 if b[9] == _CAR else 5 for b in actors.boxes)
+
+    def write(self, actors: Actors, out: "Faces", first: int) -> int:
+        """Write the faces of ``actors`` into ``out`` from face ``first`` on (``out.start[first]``
+        set, room for :meth:`count` more faces); returns the face count after them."""
         if not len(actors):
-            return empty_faces()
+            return first
         boxes = np.array(actors.boxes, dtype=np.float64)
-        colour = np.array([self._colour(i, b[9] == ActorKind.PEDESTRIAN) for i, b in zip(actors.ids, actors.boxes)])
-        return FaceSet(*_actor_boxes(boxes, colour, _GLASS, SUN_DIR, AMBIENT), True)
+        colour = np.array([self._colour(i, b[9] == _PED) for i, b in zip(actors.ids, actors.boxes)])
+        return _actor_boxes(boxes, colour, _GLASS, SUN_DIR, AMBIENT, first, out.verts, out.start, out.normal,
+                            out.centre, out.radius, out.rgb, out.cls, out.convex, out.bias)
 
 
 _GLASS = np.array(GLASS, dtype=np.float64)
+
+
+# ---------------------------------------------------------------------------------- per frame
+@dataclass(frozen=True, eq=False)
+class Faces:
+    """Faces as one flat list, the compiled kernels' input: face j has the vertices
+    ``verts[start[j]:start[j + 1]]`` (world, m) and ``normal``, ``centre``, ``radius`` (bounding
+    sphere), ``rgb`` (uint8), ``cls``, ``convex`` and ``bias`` (m added to its sort distance)."""
+
+    verts: np.ndarray  # (V, 3)
+    start: np.ndarray  # (F + 1,) int64
+    normal: np.ndarray  # (F, 3)
+    centre: np.ndarray  # (F, 3)
+    radius: np.ndarray  # (F,)
+    rgb: np.ndarray  # (F, 3) uint8
+    cls: np.ndarray  # (F,) uint8
+    convex: np.ndarray  # (F,) bool
+    bias: np.ndarray  # (F,)
+
+    def __len__(self) -> int:
+        return len(self.radius)
+
+    @classmethod
+    def of(cls, sets: list[tuple[FaceSet, float]], spare_faces: int = 0) -> "Faces":
+        """Face sets (each with its sort bias) as one list, in the order given, with room for
+        ``spare_faces`` more quads after them (their entries unset)."""
+        sets = [(fs, b) for fs, b in sets if len(fs)]
+        n, v = sum(len(fs) for fs, _ in sets), sum(fs.verts.shape[0] * fs.verts.shape[1] for fs, _ in sets)
+        out = cls(np.empty((v + 4 * spare_faces, 3)), np.zeros(n + spare_faces + 1, np.int64),
+                  np.empty((n + spare_faces, 3)), np.empty((n + spare_faces, 3)), np.empty(n + spare_faces),
+                  np.empty((n + spare_faces, 3), np.uint8), np.empty(n + spare_faces, np.uint8),
+                  np.empty(n + spare_faces, bool), np.empty(n + spare_faces))
+        f = 0
+        for fs, b in sets:
+            k, g = fs.verts.shape[1], f + len(fs)
+            out.verts[out.start[f]:out.start[f] + len(fs) * k] = fs.verts.reshape(-1, 3)
+            out.start[f + 1:g + 1] = out.start[f] + k * np.arange(1, len(fs) + 1)
+            for name in ("normal", "centre", "radius", "rgb", "cls"):
+                getattr(out, name)[f:g] = getattr(fs, name)
+            out.convex[f:g], out.bias[f:g] = fs.convex, b
+            f = g
+        return out
+
+    def head(self, n: int) -> "Faces":
+        """The first ``n`` faces (views)."""
+        return Faces(self.verts[:self.start[n]], self.start[:n + 1], self.normal[:n], self.centre[:n],
+                     self.radius[:n], self.rgb[:n], self.cls[:n], self.convex[:n], self.bias[:n])
+
+
+class FaceBuffer:
+    """The renderer's face list, reused from frame to frame: the static faces near the ego and
+    the lamps (copied in when the near set changes), then each frame's actor boxes, written in
+    place.  What a frame gets back is overwritten by the next frame's call."""
+
+    def __init__(self):
+        self._static: tuple | None = None  # (quads, caps) the buffer holds
+        self._faces: Faces | None = None
+        self._n = 0  # static faces, lamps last
+
+    def frame(self, quads: FaceSet, caps: FaceSet, lamps: FaceSet, lamp_bias: float, actors: Actors,
+              builder: ActorFaces) -> Faces:
+        """This frame's faces: ``quads``, ``caps``, ``lamps`` (as lit this frame), then the actors."""
+        extra = builder.count(actors)
+        held = self._static
+        if held is None or held[0] is not quads or held[1] is not caps or len(self._faces) < self._n + extra:
+            self._faces = Faces.of([(quads, 0.0), (caps, 0.0), (lamps, lamp_bias)], spare_faces=max(2 * extra, 256))
+            self._static, self._n = (quads, caps), len(self._faces) - max(2 * extra, 256)
+        faces, n = self._faces, self._n
+        faces.rgb[n - len(lamps):n], faces.cls[n - len(lamps):n] = lamps.rgb, lamps.cls
+        return faces.head(builder.write(actors, faces, n))
