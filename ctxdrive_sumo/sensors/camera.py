@@ -6,10 +6,10 @@ Per camera and frame:
    only, each band of rows from the mip level that matches its ground footprint); the
    sky is a fixed gradient above the horizon; distant rows fade into haze;
 2. faces (extruded obstacles, traffic-light structures with lit lamps, actor boxes)
-   are back-face culled, frustum culled, clipped against the near plane
-   (Sutherland-Hodgman, so nothing behind the camera is mirrored), sorted far to near
-   by the distance of their centres (painter's algorithm) and filled with
-   ``cv2.fillConvexPoly`` / ``cv2.fillPoly``.
+   are distance and back-face culled, sorted far to near by the distance of their
+   centres (painter's algorithm), then clipped against the near plane (so nothing
+   behind the camera is mirrored), projected and filled by one compiled call per
+   camera (:mod:`ctxdrive_sumo.sensors.polyfill`).
 The semantic image (:class:`CameraClass`) and the depth image (float32 metres along
 the optical axis, exact per pixel for planar faces; ``max_depth_m`` for the sky) come
 from the same pass and cost nothing unless requested.

@@ -3,13 +3,15 @@
 Work is shared as far as the geometry allows, because the three cameras of the rig
 sit at one point and differ only in yaw:
 
-1. per frame: the face sets near the ego (static faces memoised while the ego stays
-   within a few metres, lamps lit by the lights' states, actor boxes);
-2. per camera position: distance and back-face culling (:func:`_precull`), once for
-   every camera mounted there;
-3. per camera: a bounding-sphere frustum test, then the exact per-vertex work
-   (transform, frustum test, near-plane clipping, projection) on what is left, and
-   painting far to near.
+1. per frame: one flat face list (:class:`~ctxdrive_sumo.sensors.scene.FaceBuffer`):
+   the static faces near the ego (memoised while the ego stays within a few metres),
+   the lamps lit by the lights' states, the actor boxes;
+2. per camera position: distance and back-face culling, haze on the face colours and
+   the painter's sort (:func:`~ctxdrive_sumo.sensors.polyfill.cull_and_sort`), once
+   for every camera mounted there;
+3. per camera: the ground warp, then one compiled call that tests each face's bounding
+   sphere against the frustum, clips, projects and fills it
+   (:func:`~ctxdrive_sumo.sensors.polyfill.paint_faces`).
 """
 
 from __future__ import annotations
