@@ -215,20 +215,13 @@ def fill_convex_centres(image: np.ndarray, polys: np.ndarray, values: np.ndarray
     ``values`` (K,), in order, into ``image`` (H, W): a pixel is filled when its centre lies inside
     (closed edges), so a polygon's area in pixels matches its area in the plane."""
     h, w = image.shape
+    xs = np.empty(2)
     for j in range(len(polys)):
         p, n = polys[j], polys.shape[1]
         y0, y1 = np.inf, -np.inf
         for i in range(n):
             y0, y1 = min(y0, p[i, 1]), max(y1, p[i, 1])
         for y in range(max(int(math.ceil(y0)), 0), min(int(math.floor(y1)), h - 1) + 1):
-            lo, hi = np.inf, -np.inf
-            for i in range(n):
-                ax, ay, bx, by = p[i, 0], p[i, 1], p[(i + 1) % n, 0], p[(i + 1) % n, 1]
-                if ay == by:
-                    if ay == y:
-                        lo, hi = min(lo, ax, bx), max(hi, ax, bx)
-                elif min(ay, by) <= y <= max(ay, by):
-                    x = ax + (y - ay) / (by - ay) * (bx - ax)
-                    lo, hi = min(lo, x), max(hi, x)
-            for x in range(max(int(math.ceil(lo)), 0), min(int(math.floor(hi)), w - 1) + 1):
-                image[y, x] = values[j]
+            if _span(p, n, float(y), True, xs) == 2:
+                for x in range(max(int(math.ceil(xs[0])), 0), min(int(math.floor(xs[1])), w - 1) + 1):
+                    image[y, x] = values[j]
