@@ -218,12 +218,15 @@ def test_renders_are_deterministic_and_outputs_independent(straight_world, strai
 
 
 def test_render_does_not_depend_on_what_was_rendered_before(straight_world):
-    """The static near-face memo and the actor-mesh cache change no pixel: a suite that first
-    rendered other frames (the ego 8 m back, other actors) matches a fresh one."""
+    """The static near-face memo, the reused face buffer and the actor colour cache change no
+    pixel: a suite that first rendered other frames (the ego 8 m back, other actors, a crowd that
+    outgrows the buffer) matches a fresh one."""
     rows = [actor("c1", ActorKind.CAR, 115.0, -4.8, 0.3), actor("p", ActorKind.PEDESTRIAN, 108.0, -7.4)]
     snap = snapshot(ego(100.0, -4.8, 0.05), rows)
     used = SensorSuite(straight_world, ALL, NO_CACHE)
     used.render(snapshot(ego(92.0, -4.8), [actor("c1", ActorKind.CAR, 130.0, -1.6, 3.1)]))
+    crowd = [actor(f"q{i}", ActorKind.PEDESTRIAN, 105.0 + 0.8 * i, -8.0) for i in range(80)]
+    used.render(snapshot(ego(96.0, -4.8), crowd))
     used.render(snapshot(ego(96.0, -4.8), rows[1:]))
     fresh, again = SensorSuite(straight_world, ALL, NO_CACHE).render(snap), used.render(snap)
     for name in ALL:
