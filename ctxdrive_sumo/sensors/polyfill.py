@@ -166,8 +166,10 @@ def paint_faces(verts: np.ndarray, start: np.ndarray, convex: np.ndarray, order:
         if x1 < -0.5 or y1 < -0.5 or x0 >= w - 0.5 or y0 >= h - 0.5:
             continue
         row0, row1 = max(_round(y0), 0), min(_round(y1), h - 1)
-        if convex[j]:  # walk the edges once, then fill the rows
-            lo[row0:row1 + 1], hi[row0:row1 + 1] = np.inf, -np.inf
+        is_convex = convex[j]
+        if is_convex:  # walk the edges once, then fill the rows
+            for y in range(row0, row1 + 1):
+                lo[y], hi[y] = np.inf, -np.inf
             for i in range(n):
                 ax, ay, bx, by = uv[i, 0], uv[i, 1], uv[(i + 1) % n, 0], uv[(i + 1) % n, 1]
                 if ay == by:
@@ -176,15 +178,15 @@ def paint_faces(verts: np.ndarray, start: np.ndarray, convex: np.ndarray, order:
                 for y in range(max(int(math.ceil(min(ay, by))), row0), min(int(math.floor(max(ay, by))), row1) + 1):
                     x = ax + (y - ay) * slope
                     lo[y], hi[y] = min(lo[y], x), max(hi[y], x)
-            for y in (row0, row1):  # the end rows sample the face at its top and bottom
-                if _span(uv, n, min(max(float(y), y0), y1), True, xs) == 2:
+            for y in (row0, row1):  # end rows past the face's top or bottom sample the face there
+                if (y < y0 or y > y1 or y0 == y1) and _span(uv, n, min(max(float(y), y0), y1), True, xs) == 2:
                     lo[y], hi[y] = min(lo[y], xs[0]), max(hi[y], xs[1])
         if want_depth:  # the face plane in the camera frame: n_c . X = d
             nx = rot[0, 0] * normal[j, 0] + rot[0, 1] * normal[j, 1] + rot[0, 2] * normal[j, 2]
             ny = rot[1, 0] * normal[j, 0] + rot[1, 1] * normal[j, 1] + rot[1, 2] * normal[j, 2]
             nz = rot[2, 0] * normal[j, 0] + rot[2, 1] * normal[j, 1] + rot[2, 2] * normal[j, 2]
         for y in range(row0, row1 + 1):
-            if convex[j]:
+            if is_convex:
                 m = 2
                 xs[0], xs[1] = lo[y], hi[y]
             else:
