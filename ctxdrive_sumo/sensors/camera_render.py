@@ -101,9 +101,8 @@ def render_cameras(static: CameraStatic, views: Mapping[str, CameraView], snapsh
     for names in rigs.values():
         rig = [views[n] for n in names]
         poses = [camera_pose(v.cfg, ego.xy, ego.z, ego.yaw) for v in rig]
-        cfg = rig[0].cfg
         order, rgb, plane_d = cull_and_sort(faces.centre, faces.radius, faces.normal, faces.bias, faces.rgb,
-                                            poses[0].pos, cfg.far_m, cfg.fog_start_m, HAZE)
+                                            poses[0].pos, rig[0].cfg.far_m, rig[0].cfg.fog_start_m, HAZE)
         for name, view, pose in zip(names, rig, poses):
             images[name] = out = _ground(static, view, pose, ego.z, frozenset(outputs[name]))
             cfg = view.cfg

@@ -493,8 +493,9 @@ class FaceBuffer:
         extra = builder.count(actors)
         held = self._static
         if held is None or held[0] is not quads or held[1] is not caps or len(self._faces) < self._n + extra:
-            self._faces = Faces.of([(quads, 0.0), (caps, 0.0), (lamps, lamp_bias)], spare_faces=max(2 * extra, 256))
-            self._static, self._n = (quads, caps), len(self._faces) - max(2 * extra, 256)
+            spare = max(2 * extra, 256)
+            self._faces = Faces.of([(quads, 0.0), (caps, 0.0), (lamps, lamp_bias)], spare_faces=spare)
+            self._static, self._n = (quads, caps), len(self._faces) - spare
         faces, n = self._faces, self._n
         faces.rgb[n - len(lamps):n], faces.cls[n - len(lamps):n] = lamps.rgb, lamps.cls
         return faces.head(builder.write(actors, faces, n))
