@@ -155,8 +155,8 @@ class CameraStatic:
     textures: tuple[tuple[np.ndarray, np.ndarray], ...]  # ground texture mip levels (see texture_pyramid);
     # level 0 shares the raster's pixel grid
     strips: LightStrips
-    quads: FaceGrid  # obstacle sides, traffic-light structures
-    caps: FaceGrid  # obstacle tops (non-convex polygons)
+    quads: FaceGrid  # obstacle sides and quadrilateral tops, traffic-light structures (convex)
+    caps: FaceGrid  # the other obstacle tops (filled even-odd)
     lamps: Lamps
     actors: ActorFaces  # the actor boxes (memoised colours: results never depend on what is cached)
     buffer: FaceBuffer = field(default_factory=FaceBuffer)  # the renderer's reused face list

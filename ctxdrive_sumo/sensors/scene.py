@@ -191,16 +191,26 @@ def ring_sides(footprint: np.ndarray, z0: float, z1: float, rgb, cls: int) -> Fa
     return FaceSet.build(verts, normals, shade(np.tile(np.asarray(rgb, float), (n, 1)), normals), np.full(n, cls))
 
 
-def caps(footprints: list[np.ndarray], z1: list[float], rgb: list, classes: list[int]) -> FaceSet:
+def caps(footprints: list[np.ndarray], z1: list[float], rgb: list, classes: list[int],
+         convex: bool = False) -> FaceSet:
     """Top faces of extruded footprints, padded to one vertex count (repeating the last vertex)."""
     if not footprints:
-        return empty_faces(convex=False)
+        return empty_faces(convex=convex)
     rings = [_ccw(fp) for fp in footprints]
     k = max(len(r) for r in rings)
     verts = np.stack([np.c_[np.vstack([r, np.repeat(r[-1:], k - len(r), axis=0)]), np.full(k, z)]
                       for r, z in zip(rings, z1)])
     up = np.tile([0.0, 0.0, 1.0], (len(rings), 1))
-    return FaceSet.build(verts, up, shade(np.asarray(rgb, float), up), classes, convex=False)
+    return FaceSet.build(verts, up, shade(np.asarray(rgb, float), up), classes, convex=convex)
+
+
+def _convex_quad(footprint: np.ndarray) -> bool:
+    """Whether a footprint is a convex quadrilateral."""
+    ring = _ccw(footprint)
+    if len(ring) != 4:
+        return False
+    edge = np.roll(ring, -1, axis=0) - ring
+    return bool(np.all(edge[:, 0] * np.roll(edge[:, 1], -1) - edge[:, 1] * np.roll(edge[:, 0], -1) > 0))
 
 
 # ---------------------------------------------------------------------------------- obstacles
@@ -219,7 +229,8 @@ _OBSTACLE_STYLE = {  # type -> (class, base colour or None for a per-id facade c
 
 
 def obstacle_faces(obstacles: tuple[Obstacle, ...]) -> tuple[FaceSet, FaceSet]:
-    """(side quads, top caps) of every obstacle.  Unknown types are drawn as buildings.
+    """(convex quads: the sides and the tops that are convex quadrilaterals; the other tops) of
+    every obstacle.  Unknown types are drawn as buildings.
 
     Poles are drawn as boxes (the footprint's minimum-area rectangle): a round pole
     would cost twice the faces for a few pixels.  A tree is a trunk (0.3 m square at
@@ -244,7 +255,11 @@ def obstacle_faces(obstacles: tuple[Obstacle, ...]) -> tuple[FaceSet, FaceSet]:
         cls, rgb = _OBSTACLE_STYLE.get(ob.type, (CameraClass.BUILDING, None))
         fp = _rectangle(ob.polygon) if ob.type == "pole" else ob.polygon
         add(fp, z0, z1, id_colour(ob.id, FACADES) if rgb is None else rgb, cls)
-    return FaceSet.concat(sides), caps(tops, top_z, top_rgb, top_cls)
+    quad = [_convex_quad(fp) for fp in tops]  # filled as convex faces, by the rule of the sides
+    pick = [[i for i, q in enumerate(quad) if q == want] for want in (True, False)]
+    quad_tops, other_tops = (caps([tops[i] for i in idx], [top_z[i] for i in idx], [top_rgb[i] for i in idx],
+                                  [top_cls[i] for i in idx], convex=want) for idx, want in zip(pick, (True, False)))
+    return FaceSet.concat(sides + [quad_tops]), other_tops
 
 
 # ---------------------------------------------------------------------------------- traffic lights
