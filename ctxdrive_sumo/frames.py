@@ -40,20 +40,16 @@ def wrap_angle(angle_rad):
     return float(wrapped) if wrapped.ndim == 0 else wrapped
 
 
-def front_to_centre(front_xy, yaw_rad, length_m):
-    """Front-bumper position(s) (N, 2) or (2,) -> box centre(s), world frame."""
-    front_xy = np.asarray(front_xy, dtype=np.float64)
-    half = 0.5 * np.asarray(length_m, dtype=np.float64)
-    offset = np.stack([np.cos(yaw_rad) * half, np.sin(yaw_rad) * half], axis=-1)
-    return front_xy - offset
+def front_to_centre(x: float, y: float, yaw_rad: float, length_m: float) -> tuple[float, float]:
+    """A front-bumper position -> the box centre, world frame (plain floats: the per-actor hot path)."""
+    half = 0.5 * length_m
+    return x - half * math.cos(yaw_rad), y - half * math.sin(yaw_rad)
 
 
-def centre_to_front(centre_xy, yaw_rad, length_m):
-    """Box centre(s) (N, 2) or (2,) -> front-bumper position(s), world frame."""
-    centre_xy = np.asarray(centre_xy, dtype=np.float64)
-    half = 0.5 * np.asarray(length_m, dtype=np.float64)
-    offset = np.stack([np.cos(yaw_rad) * half, np.sin(yaw_rad) * half], axis=-1)
-    return centre_xy + offset
+def centre_to_front(x: float, y: float, yaw_rad: float, length_m: float) -> tuple[float, float]:
+    """A box centre -> the front-bumper position, world frame; inverse of :func:`front_to_centre`."""
+    half = 0.5 * length_m
+    return x + half * math.cos(yaw_rad), y + half * math.sin(yaw_rad)
 
 
 def world_to_ego(points_xy, ego_xy, ego_yaw_rad: float) -> np.ndarray:

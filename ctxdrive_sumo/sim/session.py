@@ -21,7 +21,7 @@ import sumo
 
 from ctxdrive_sumo.control import Control
 from ctxdrive_sumo.errors import SimulationError
-from ctxdrive_sumo.frames import sumo_angle_to_yaw, yaw_to_sumo_angle
+from ctxdrive_sumo.frames import centre_to_front, front_to_centre, sumo_angle_to_yaw, yaw_to_sumo_angle
 from ctxdrive_sumo.routes.plan import RoutePlan
 from ctxdrive_sumo.scenario import Scenario
 from ctxdrive_sumo.sim.dynamics import EgoDynamicsState, EgoVehicleSpec
@@ -183,8 +183,7 @@ class SumoSession:
 
     def apply_ego(self, state: EgoDynamicsState) -> None:
         """Move the SUMO ego to the dynamics pose (moveToXY takes the front bumper and a SUMO angle)."""
-        half = 0.5 * self.ego_spec.length_m
-        fx, fy = state.x + half * math.cos(state.yaw), state.y + half * math.sin(state.yaw)
+        fx, fy = centre_to_front(state.x, state.y, state.yaw, self.ego_spec.length_m)
         self._api.vehicle.moveToXY(EGO_ID, "", -1, fx, fy, yaw_to_sumo_angle(state.yaw),
                                    keepRoute=2, matchThreshold=MATCH_THRESHOLD_M)
         if self.config.gui:
@@ -259,7 +258,7 @@ class SumoSession:
             if is_person:  # a person's position is its centre; a vehicle's its front bumper
                 kind, signals = pedestrian, 0
             else:
-                x, y, signals = x - 0.5 * length * math.cos(yaw), y - 0.5 * length * math.sin(yaw), res[SIGNALS]
+                (x, y), signals = front_to_centre(x, y, yaw, length), res[SIGNALS]
             rows.append((aid, type_id, kind, x, y, z, yaw, res[SPEED], length, width, height, res[LANE],
                          res[LANEPOS], signals))
         return Actors.from_rows(rows)
