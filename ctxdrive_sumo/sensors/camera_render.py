@@ -109,7 +109,7 @@ def render_cameras(static: CameraStatic, views: Mapping[str, CameraView], snapsh
             cx, cy = cfg.principal_px
             paint_faces(faces.verts, faces.start, faces.convex, order, rgb, faces.cls, faces.normal, plane_d,
                         faces.centre, faces.radius, view.frustum, pose.rot, pose.pos, cfg.focal_px, cx, cy,
-                        cfg.near_m, cfg.max_depth_m, cfg.crop_height_px, cfg.crop_width_px,
+                        cfg.near_m, cfg.max_depth_m,
                         out.get("rgb", _NO_RGB), out.get("semantic", _NO_CLS), out.get("depth", _NO_DEPTH),
                         "rgb" in out, "semantic" in out, "depth" in out)
     return images

@@ -115,18 +115,27 @@ def cull_and_sort(centre: np.ndarray, radius: np.ndarray, normal: np.ndarray, bi
 def paint_faces(verts: np.ndarray, start: np.ndarray, convex: np.ndarray, order: np.ndarray,
                 rgb: np.ndarray, cls: np.ndarray, normal: np.ndarray, plane_d: np.ndarray,
                 centre: np.ndarray, radius: np.ndarray, frustum: np.ndarray, rot: np.ndarray, pos: np.ndarray,
-                focal: float, cx: float, cy: float, near: float,
-                max_depth: float, h: int, w: int, rgb_img: np.ndarray, cls_img: np.ndarray,
-                depth_img: np.ndarray, want_rgb: bool, want_cls: bool, want_depth: bool) -> None:
-    """Paint the faces ``order`` (far to near) of one candidate set into one camera's images.
+                focal: float, cx: float, cy: float, near: float, max_depth: float, rgb_img: np.ndarray,
+                cls_img: np.ndarray, depth_img: np.ndarray, want_rgb: bool, want_cls: bool,
+                want_depth: bool) -> None:
+    """Paint the faces ``order`` (far to near) into one camera's images.
 
     Faces: vertices ``verts[start[j]:start[j + 1]]`` (world, (V, 3)), ``convex[j]``,
     ``rgb[j]`` (3,) uint8, ``cls[j]``, world ``normal[j]`` and plane offset ``plane_d[j]``
     (n . (X - pos)), bounding sphere ``centre[j]``, ``radius[j]``.  Camera: unit inward
     normals of its 4 side planes ``frustum`` (camera frame), ``rot`` cam-from-world, centre ``pos``, pinhole
-    (``focal``, ``cx``, ``cy``) of the (``h``, ``w``) images.  Only the ``want_*`` images are
-    written (the others may be any arrays of their type).
+    (``focal``, ``cx``, ``cy``).  Only the ``want_*`` images are written (the others may be any
+    arrays of their type); the wanted ones must have one size (ValueError otherwise: the
+    compiled code does not check its indices).
     """
+    h, w = -1, -1
+    for wanted, shape in ((want_rgb, rgb_img.shape[:2]), (want_cls, cls_img.shape), (want_depth, depth_img.shape)):
+        if wanted:
+            if h >= 0 and (shape[0] != h or shape[1] != w):
+                raise ValueError("paint_faces: the requested images differ in size")
+            h, w = shape[0], shape[1]
+    if h < 0:
+        return
     nx = ny = nz = 0.0
     k_max = 0
     for j in range(len(start) - 1):
