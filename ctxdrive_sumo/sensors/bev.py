@@ -78,17 +78,20 @@ class BevStatic:
         return polys
 
 
-def warp_static(raster: StaticRaster, ego_xy, ego_yaw_rad: float, cfg: BevConfig) -> np.ndarray:
-    """The static classes seen from the ego: (H, W) uint8, nearest neighbour, 0 outside the map."""
-    bev_from_tex = bev_from_world_matrix(ego_xy, ego_yaw_rad, cfg) @ raster.world_from_px_matrix()
+def warp_static(raster: StaticRaster, bev_from_world: np.ndarray, cfg: BevConfig) -> np.ndarray:
+    """The static classes seen from the ego (``bev_from_world``: see :func:`bev_from_world_matrix`):
+    (H, W) uint8, nearest neighbour, 0 outside the map."""
+    bev_from_tex = bev_from_world @ raster.world_from_px_matrix()
     tex_from_bev = np.linalg.inv(bev_from_tex)[:2]
     return cv2.warpAffine(raster.classes, tex_from_bev, (cfg.width_px, cfg.height_px),
                           flags=cv2.INTER_NEAREST | cv2.WARP_INVERSE_MAP, borderMode=cv2.BORDER_CONSTANT,
                           borderValue=0)
 
 
-def draw_lights(image: np.ndarray, static: BevStatic, snapshot: WorldSnapshot, cfg: BevConfig) -> None:
-    """Draw the stop-line strips of lights in ``snapshot.tls_states`` onto ``image`` in place."""
+def draw_lights(image: np.ndarray, static: BevStatic, snapshot: WorldSnapshot, m: np.ndarray,
+                cfg: BevConfig) -> None:
+    """Draw the stop-line strips of lights in ``snapshot.tls_states`` onto ``image`` in place
+    (``m``: the frame's :func:`bev_from_world_matrix`)."""
     strips = static.strips
     if not len(strips) or not snapshot.tls_states:
         return
@@ -101,12 +104,12 @@ def draw_lights(image: np.ndarray, static: BevStatic, snapshot: WorldSnapshot, c
     classes = strip_classes(strips, snapshot.tls_states, which)
     lit = classes > 0
     polys = static.strip_polygons(cfg.light_strip_m)[which[lit]]
-    m = bev_from_world_matrix(ego.xy, ego.yaw, cfg)
     fill_convex_centres(image, polys @ m[:2, :2].T + m[:2, 2], classes[lit])
 
 
-def draw_actors(image: np.ndarray, snapshot: WorldSnapshot, cfg: BevConfig) -> None:
-    """Draw vehicles (CAR) then pedestrians (PEDESTRIAN) as oriented boxes onto ``image`` in place."""
+def draw_actors(image: np.ndarray, snapshot: WorldSnapshot, m: np.ndarray, cfg: BevConfig) -> None:
+    """Draw vehicles (CAR) then pedestrians (PEDESTRIAN) as oriented boxes onto ``image`` in place
+    (``m``: the frame's :func:`bev_from_world_matrix`)."""
     actors, ego = snapshot.actors, snapshot.ego
     xy, yaw, length, width = actors.xy, actors.yaw, actors.length, actors.width
     kind, z = actors.kind, actors.z
@@ -124,14 +127,14 @@ def draw_actors(image: np.ndarray, snapshot: WorldSnapshot, cfg: BevConfig) -> N
     order = np.argsort(peds, kind="stable")  # vehicles first, pedestrians on top
     corners = box_corners(xy[keep], yaw[keep], np.maximum(length[keep], cfg.min_box_m),
                           np.maximum(width[keep], cfg.min_box_m))[order]
-    m = bev_from_world_matrix(ego.xy, ego.yaw, cfg)
     values = np.where(peds[order], BevClass.PEDESTRIAN, BevClass.CAR).astype(np.uint8)
     fill_convex_centres(image, corners @ m[:2, :2].T + m[:2, 2], values)
 
 
 def render_bev(static: BevStatic, snapshot: WorldSnapshot, cfg: BevConfig) -> np.ndarray:
     """The BEV semantic map (H, W) uint8 of :class:`BevClass` for ``snapshot``; a pure function."""
-    image = warp_static(static.raster, snapshot.ego.xy, snapshot.ego.yaw, cfg)
-    draw_lights(image, static, snapshot, cfg)
-    draw_actors(image, snapshot, cfg)
+    m = bev_from_world_matrix(snapshot.ego.xy, snapshot.ego.yaw, cfg)
+    image = warp_static(static.raster, m, cfg)
+    draw_lights(image, static, snapshot, m, cfg)
+    draw_actors(image, snapshot, m, cfg)
     return image
