@@ -8,6 +8,9 @@ evaluator driving the expert with the monitor and no sensors, and their ratio b 
 with ``--sensors`` also (c) the same closed loop rendering the BEV and the three
 cameras every tick, and the ratio c / b.
 
+It also splits each closed-loop tick into SUMO's ``simulationStep`` (timed inside the
+loop) and the evaluator's own work around it, next to bare SUMO's step.
+
 Each configuration runs in its own process (libsumo holds one simulation per process),
 and a coordinator runs them in lock step, ``--chunk`` ticks at a time: a, b, c, a, b, c,
 ...  Only one of them runs at any moment, and the chunks compared cover the same
@@ -58,16 +61,35 @@ def drive(scenario, route_id: str | None, ticks: int, callback: Callback, sensor
                 scenario.seed)
 
 
+_STEP_S = [0.0]  # seconds spent in SumoSession.step since the chunk began (closed-loop workers)
+
+
+def _time_sumo_steps() -> None:
+    """Make SumoSession.step add its wall time to ``_STEP_S`` (two clock reads a tick)."""
+    inner = SumoSession.step
+
+    def step(self):
+        t0 = time.perf_counter()
+        try:
+            inner(self)
+        finally:
+            _STEP_S[0] += time.perf_counter() - t0
+
+    SumoSession.step = step
+
+
 class _Lockstep(Callback):
-    """Reports the wall time of every ``chunk`` ticks to the coordinator, and waits for its go."""
+    """Reports (wall time, SUMO step time) of every ``chunk`` ticks to the coordinator, and
+    waits for its go."""
 
     def __init__(self, conn, chunk: int):
         self.conn, self.chunk, self.ticks, self.t0 = conn, chunk, 0, 0.0
 
     def on_step(self, step) -> None:
         if self.ticks % self.chunk == 0:  # a chunk boundary: report (or say ready), then wait for the go
-            self.conn.send(time.perf_counter() - self.t0 if self.ticks else "ready")
+            self.conn.send((time.perf_counter() - self.t0, _STEP_S[0]) if self.ticks else "ready")
             self.conn.recv()
+            _STEP_S[0] = 0.0
             self.t0 = time.perf_counter()
         self.ticks += 1
 
@@ -86,8 +108,10 @@ def _worker(kind: str, cfg_path: str, route_id: str | None, chunks: int, chunk: 
                 conn.recv()
                 t0 = time.perf_counter()
                 session.run_bare(chunk)
-                conn.send(time.perf_counter() - t0)
+                wall = time.perf_counter() - t0
+                conn.send((wall, wall))
     else:
+        _time_sumo_steps()
         drive(scenario, route_id, chunks * chunk, _Lockstep(conn, chunk), sensors=kind == "sensors")
     while conn.poll(None):  # the route ended early: answer every further go with None
         conn.recv()
@@ -95,7 +119,8 @@ def _worker(kind: str, cfg_path: str, route_id: str | None, chunks: int, chunk: 
 
 
 def lockstep(kinds: list[str], cfg_path: Path, route_id: str | None, chunks: int, chunk: int) -> dict[str, list]:
-    """Seconds per chunk of each configuration, run in lock step (see the module docstring)."""
+    """(wall, SUMO step) seconds per chunk of each configuration, run in lock step (see the
+    module docstring)."""
     mp = multiprocessing.get_context("spawn")
     procs, conns = [], {}
     for kind in kinds:
@@ -134,7 +159,8 @@ def main(argv=None) -> None:
     chunks = max(1, int(round(args.seconds / scenario.step_length_s / args.chunk)))
     kinds = ["bare", "expert"] + (["sensors"] if args.sensors else [])
     runs = [lockstep(kinds, args.scenario, args.route_id, chunks, args.chunk) for _ in range(args.repeats)]
-    seconds = {k: np.array([sum(run[k]) for run in runs]) for k in kinds}  # per repeat
+    seconds = {k: np.array([sum(w for w, _ in run[k]) for run in runs]) for k in kinds}  # wall, per repeat
+    step_s = {k: sum(s for run in runs for _, s in run[k]) for k in kinds}
     steps = chunks * args.chunk
 
     def rate(name, kind):
@@ -150,6 +176,11 @@ def main(argv=None) -> None:
     rate("bare libsumo", "bare")
     rate("sumo-eval, expert", "expert")
     ratio("ratio evaluator / bare", "expert", "bare", 0.7)
+    n = steps * args.repeats
+    bare_ms, step_ms = 1e3 * step_s["bare"] / n, 1e3 * step_s["expert"] / n
+    slower = 100 * (step_ms / bare_ms - 1)
+    print(f"{'  its SUMO step':24s}: {step_ms:8.3f} ms/tick  (bare {bare_ms:.3f} ms, {slower:+.0f} %)")
+    print(f"{'  its own work':24s}: {1e3 * seconds['expert'].sum() / n - step_ms:8.3f} ms/tick")
     if args.sensors:
         rate("sumo-eval, + 4 sensors", "sensors")
         ratio("ratio sensors on / off", "sensors", "expert", 0.4)
