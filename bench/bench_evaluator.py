@@ -46,9 +46,10 @@ SENSORS = ("bev", "rgb_left", "rgb_front", "rgb_right")
 SETUP_STEPS = 2  # the runner steps SUMO twice before its first tick (background insertion, the ego)
 
 
-def drive(scenario, route_id: str | None, ticks: int, callback: Callback, sensors: bool = False) -> None:
-    """Drive the expert (with the monitor; the four sensors if asked) for ``ticks`` ticks on
-    the route, calling ``callback`` as the CLI calls its hooks."""
+def drive(scenario, route_id: str | None, ticks: int, callback: Callback, sensors: bool = False,
+          agent=None) -> None:
+    """Drive ``agent`` (default: the expert) with the monitor (and the four sensors if asked) for
+    ``ticks`` ticks on the route, calling ``callback`` as the CLI calls its hooks."""
     world = load_world(scenario.net_path, scenario.additional_files)
     spec = next(s for s in scenario.read_routes() if route_id in (None, s.route_id))
     plan = plan_route(world, spec)
@@ -57,8 +58,8 @@ def drive(scenario, route_id: str | None, ticks: int, callback: Callback, sensor
                   (plan.route_id,), 1)
     route = RouteStart(run, plan.route_id, 0, 0, plan, world, monitor.timeout_s)
     suite = SensorSuite(world, SENSORS) if sensors else None
-    run_episode(scenario, world, route, ExpertAgent(), monitor, suite, (callback,), EpisodeConfig(max_ticks=ticks),
-                scenario.seed)
+    run_episode(scenario, world, route, agent or ExpertAgent(), monitor, suite, (callback,),
+                EpisodeConfig(max_ticks=ticks), scenario.seed)
 
 
 _STEP_S = [0.0]  # seconds spent in SumoSession.step since the chunk began (closed-loop workers)
