@@ -101,9 +101,11 @@ class SumoSession:
     def start(self) -> None:
         api = _api(self.config.gui)
         binary = Path(sumo.SUMO_HOME) / "bin" / ("sumo-gui" if self.config.gui else "sumo")
+        # SUMO's collision handling is off: the monitor judges collisions, SUMO's default would
+        # teleport a car touching the ego, and detecting them cost ~10 % of a step for nothing.
         cmd = [str(binary), "-c", str(self.scenario.cfg_path), "--seed", str(self.config.seed),
                "--step-length", str(self.scenario.step_length_s), "--no-step-log", "true",
-               "--no-warnings", "true", "--duration-log.disable", "true"]
+               "--no-warnings", "true", "--duration-log.disable", "true", "--collision.action", "none"]
         if self.config.gui:
             cmd += ["--start", "true", "--quit-on-end", "true"]
             if not shutil.which(str(binary)):
