@@ -101,8 +101,8 @@ class SumoSession:
     def start(self) -> None:
         api = _api(self.config.gui)
         binary = Path(sumo.SUMO_HOME) / "bin" / ("sumo-gui" if self.config.gui else "sumo")
-        # SUMO's collision handling is off: the monitor judges collisions, SUMO's default would
-        # teleport a car touching the ego, and detecting them cost ~10 % of a step for nothing.
+        # SUMO's collision detection is off: the monitor judges collisions, and SUMO's findings
+        # (warnings, under the scenarios' "warn") cost ~10 % of a step and went nowhere.
         cmd = [str(binary), "-c", str(self.scenario.cfg_path), "--seed", str(self.config.seed),
                "--step-length", str(self.scenario.step_length_s), "--no-step-log", "true",
                "--no-warnings", "true", "--duration-log.disable", "true", "--collision.action", "none"]
