@@ -26,6 +26,8 @@ from ctxdrive_sumo.sensors.signals import LightStrips, strip_classes
 from ctxdrive_sumo.sensors.static_raster import StaticRaster
 from ctxdrive_sumo.sim.snapshot import ActorKind, WorldSnapshot
 
+_CAR, _PEDESTRIAN = int(ActorKind.CAR), int(ActorKind.PEDESTRIAN)
+
 # ---------------------------------------------------------------------------------- frames
 def ego_to_bev_px(points_ego, cfg: BevConfig) -> np.ndarray:
     """Ego-frame points (N, 2) (x forward, y left, m) -> BEV pixel coordinates (N, 2) (u, v)."""
@@ -109,23 +111,26 @@ def draw_lights(image: np.ndarray, static: BevStatic, snapshot: WorldSnapshot, m
 
 def draw_actors(image: np.ndarray, snapshot: WorldSnapshot, m: np.ndarray, cfg: BevConfig) -> None:
     """Draw vehicles (CAR) then pedestrians (PEDESTRIAN) as oriented boxes onto ``image`` in place
-    (``m``: the frame's :func:`bev_from_world_matrix`)."""
+    (``m``: the frame's :func:`bev_from_world_matrix`).
+
+    Reads ``Actors.boxes`` in one array, like the cameras, so a frame never builds the
+    actors' per-column arrays."""
     actors, ego = snapshot.actors, snapshot.ego
-    xy, yaw, length, width = actors.xy, actors.yaw, actors.length, actors.width
-    kind, z = actors.kind, actors.z
+    rows = actors.boxes
     if cfg.draw_ego:
-        xy, yaw = np.vstack([xy, ego.xy[None]]), np.append(yaw, ego.yaw)
-        length, width = np.append(length, ego.length), np.append(width, ego.width)
-        kind, z = np.append(kind, np.int8(ActorKind.CAR)), np.append(z, ego.z)
-    if not len(xy):
+        ex, ey = float(ego.xy[0]), float(ego.xy[1])
+        rows = rows + [(ex, ey, ego.yaw, ego.length, ego.width, ego.z, ego.height, 0.0, ego.speed_mps, _CAR)]
+    if not rows:
         return
+    b = np.array(rows, dtype=np.float64)  # (N, 10): x, y, yaw, length, width, z, height, radius, speed, kind
+    length, width = b[:, 3], b[:, 4]
     reach = cfg.radius_m + 0.5 * np.hypot(length, width)
-    keep = (np.hypot(*(xy - ego.xy).T) <= reach) & (np.abs(z - ego.z) <= cfg.max_dz_m)
+    keep = (np.hypot(b[:, 0] - ego.xy[0], b[:, 1] - ego.xy[1]) <= reach) & (np.abs(b[:, 5] - ego.z) <= cfg.max_dz_m)
     if not keep.any():
         return
-    peds = kind[keep] == ActorKind.PEDESTRIAN
+    peds = b[keep, 9] == _PEDESTRIAN
     order = np.argsort(peds, kind="stable")  # vehicles first, pedestrians on top
-    corners = box_corners(xy[keep], yaw[keep], np.maximum(length[keep], cfg.min_box_m),
+    corners = box_corners(b[keep, :2], b[keep, 2], np.maximum(length[keep], cfg.min_box_m),
                           np.maximum(width[keep], cfg.min_box_m))[order]
     values = np.where(peds[order], BevClass.PEDESTRIAN, BevClass.CAR).astype(np.uint8)
     fill_convex_centres(image, corners @ m[:2, :2].T + m[:2, 2], values)
