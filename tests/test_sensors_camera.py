@@ -202,6 +202,20 @@ def test_traffic_light_lamp_lit_in_the_state_colour(cross_world, state, lit, dar
     assert np.all(out["rgb_front"][sem == lit].mean(axis=0) > 0)
 
 
+def test_lamps_lit_after_the_ego_came_from_far_away(cross_world):
+    """The lamps are picked near the ego and memoised like the other static faces: a suite that
+    first rendered from 200 m away (no light in reach) lights them as a fresh suite does."""
+    stop = cross_world.lanes["WC_1"].shape[-1, :2]
+    snap = snapshot(ego(stop[0] - 22.8, stop[1]), tls_states={"C": "r" * 14})
+    used = SensorSuite(cross_world, ["semantic_front", "rgb_front"], NO_CACHE)
+    far = used.render(snapshot(ego(stop[0] - 200.0, stop[1]), tls_states={"C": "G" * 14}))
+    assert not np.any(far["semantic_front"] == CameraClass.GREEN_LIGHT)
+    fresh, again = SensorSuite(cross_world, ["semantic_front", "rgb_front"], NO_CACHE).render(snap), used.render(snap)
+    assert np.any(again["semantic_front"] == CameraClass.RED_LIGHT)
+    for name in fresh:
+        assert np.array_equal(fresh[name], again[name]), name
+
+
 def test_renders_are_deterministic_and_outputs_independent(straight_world, straight_suite):
     rows = [actor(f"c{i}", ActorKind.CAR, 110.0 + 7 * i, -4.8 + 3.2 * (i % 2)) for i in range(6)]
     rows.append(actor("p", ActorKind.PEDESTRIAN, 108.0, -7.4))

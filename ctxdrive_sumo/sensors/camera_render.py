@@ -69,18 +69,19 @@ _NO_RGB, _NO_CLS, _NO_DEPTH = np.zeros((1, 1, 3), np.uint8), np.zeros((1, 1), np
 
 def frame_faces(static: CameraStatic, snapshot: WorldSnapshot, far_m: float) -> Faces:
     """The faces of one frame, shared by all cameras: the static faces near the ego (obstacle sides
-    and tops, traffic-light structures; memoised while the ego stays near), the lamps lit by the
-    lights' states, and the actor boxes."""
+    and tops, traffic-light structures, lamps; memoised while the ego stays near), the lamps lit
+    by the lights' states, and the actor boxes."""
     ego = snapshot.ego
-    lamps = static.lamps.faces
+    lamps = static.lamps.near_cached(ego.xy, far_m)
+    lit = lamps.faces
     strips = static.strips
     if len(strips) and snapshot.tls_states:
         near = np.flatnonzero(np.hypot(*(strips.stop_xy - ego.xy).T) <= far_m)
         cls = np.zeros(len(strips), np.uint8)
         cls[near] = strip_classes(strips, snapshot.tls_states, near)
-        lamps = lamp_faces(static.lamps, cls)
+        lit = lamp_faces(lamps, cls)
     return static.buffer.frame(static.quads.near_cached(ego.xy, far_m), static.caps.near_cached(ego.xy, far_m),
-                               lamps, _LAMP_BIAS_M, snapshot.actors, static.actors)
+                               lamps.faces, lit, _LAMP_BIAS_M, snapshot.actors, static.actors)
 
 
 def render_cameras(static: CameraStatic, views: Mapping[str, CameraView], snapshot: WorldSnapshot,

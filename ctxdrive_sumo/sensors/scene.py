@@ -98,7 +98,7 @@ class FaceGrid:
 
     def __init__(self, fs: FaceSet, cell_m: float = 25.0):
         self.faces, self.cell = fs, cell_m
-        self._memo: tuple[float, float, float, FaceSet] | None = None  # (x, y, radius, faces)
+        self._memo: tuple | None = None  # (x, y, radius, indices, faces)
         self._cells: dict[tuple[int, int], np.ndarray] = {}
         if len(fs):
             keys = np.floor(fs.centre[:, :2] / cell_m).astype(np.int64)
@@ -109,28 +109,37 @@ class FaceGrid:
                 self._cells[tuple(keys[group[0]])] = group
         self.max_radius = float(fs.radius.max()) if len(fs) else 0.0
 
-    def near(self, xy, radius_m: float) -> FaceSet:
-        """The faces whose bounding sphere reaches within ``radius_m`` of ``xy`` (2-D)."""
+    def near_indices(self, xy, radius_m: float) -> np.ndarray:
+        """Indices, ascending, of the faces whose bounding sphere reaches within ``radius_m`` of ``xy`` (2-D)."""
         if not self._cells:
-            return self.faces
+            return np.arange(len(self.faces))
         r = radius_m + self.max_radius
         lo = np.floor((np.asarray(xy) - r) / self.cell).astype(int)
         hi = np.floor((np.asarray(xy) + r) / self.cell).astype(int)
         parts = [self._cells[(i, j)] for i in range(lo[0], hi[0] + 1) for j in range(lo[1], hi[1] + 1)
                  if (i, j) in self._cells]
         if not parts:
-            return take_faces(self.faces, np.zeros(0, dtype=np.int64))
+            return np.zeros(0, dtype=np.int64)
         idx = np.concatenate(parts)
         d = np.hypot(*(self.faces.centre[idx, :2] - xy).T) - self.faces.radius[idx]
-        return take_faces(self.faces, np.sort(idx[d < radius_m]))
+        return np.sort(idx[d < radius_m])
+
+    def near(self, xy, radius_m: float) -> FaceSet:
+        """The faces whose bounding sphere reaches within ``radius_m`` of ``xy`` (2-D)."""
+        return take_faces(self.faces, self.near_indices(xy, radius_m)) if self._cells else self.faces
 
     def near_cached(self, xy, radius_m: float, slack_m: float = 10.0) -> FaceSet:
         """A superset of ``near(xy, radius_m)``: the memoised faces near a point within ``slack_m``."""
+        return self.near_cached_indexed(xy, radius_m, slack_m)[1]
+
+    def near_cached_indexed(self, xy, radius_m: float, slack_m: float = 10.0) -> tuple[np.ndarray, FaceSet]:
+        """:meth:`near_cached`, with the indices of those faces in the grid's face set."""
         x, y = float(xy[0]), float(xy[1])
         m = self._memo
         if m is None or m[2] != radius_m or (m[0] - x) ** 2 + (m[1] - y) ** 2 > slack_m ** 2:
-            m = self._memo = (x, y, radius_m, self.near((x, y), radius_m + slack_m))
-        return m[3]
+            idx = self.near_indices((x, y), radius_m + slack_m)
+            m = self._memo = (x, y, radius_m, idx, take_faces(self.faces, idx) if self._cells else self.faces)
+        return m[3], m[4]
 
 
 def empty_faces(k: int = 4, convex: bool = True) -> FaceSet:
@@ -273,6 +282,15 @@ class Lamps:
     faces: FaceSet
     strip: np.ndarray
     slot: np.ndarray
+    grid: FaceGrid | None = None  # over ``faces``, for :meth:`near_cached`
+
+    def near_cached(self, xy, radius_m: float) -> "Lamps":
+        """The lamps near ``xy`` (a superset within ``radius_m``, memoised as :meth:`FaceGrid.near_cached`
+        is, so the faces object stays the same while the ego stays near); their order is kept."""
+        if self.grid is None:
+            return self
+        idx, faces = self.grid.near_cached_indexed(xy, radius_m)
+        return Lamps(faces, self.strip[idx], self.slot[idx])
 
 
 def light_structures(strips: LightStrips) -> tuple[FaceSet, Lamps]:
@@ -305,7 +323,7 @@ def light_structures(strips: LightStrips) -> tuple[FaceSet, Lamps]:
     normals = np.c_[normals, np.zeros(len(normals))]
     lamps = FaceSet.build(lamp_verts, normals, np.tile(LAMP_OFF, (len(normals), 1)),
                           np.full(len(normals), CameraClass.TRAFFIC_LIGHT))
-    return FaceSet.concat(quads), Lamps(lamps, np.array(lamp_strip), np.array(lamp_slot))
+    return FaceSet.concat(quads), Lamps(lamps, np.array(lamp_strip), np.array(lamp_slot), FaceGrid(lamps))
 
 
 def _mast(strips: LightStrips, idx: list[int]) -> list[FaceSet]:
@@ -498,19 +516,21 @@ class FaceBuffer:
     place.  What a frame gets back is overwritten by the next frame's call."""
 
     def __init__(self):
-        self._static: tuple | None = None  # (quads, caps) the buffer holds
+        self._static: tuple | None = None  # (quads, caps, lamps) the buffer holds
         self._faces: Faces | None = None
         self._n = 0  # static faces, lamps last
 
-    def frame(self, quads: FaceSet, caps: FaceSet, lamps: FaceSet, lamp_bias: float, actors: Actors,
+    def frame(self, quads: FaceSet, caps: FaceSet, lamps: FaceSet, lit: FaceSet, lamp_bias: float, actors: Actors,
               builder: ActorFaces) -> Faces:
-        """This frame's faces: ``quads``, ``caps``, ``lamps`` (as lit this frame), then the actors."""
+        """This frame's faces: ``quads``, ``caps``, the ``lamps`` coloured as ``lit`` (the same faces,
+        lit this frame), then the actors."""
         extra = builder.count(actors)
         held = self._static
-        if held is None or held[0] is not quads or held[1] is not caps or len(self._faces) < self._n + extra:
+        if held is None or held[0] is not quads or held[1] is not caps or held[2] is not lamps \
+                or len(self._faces) < self._n + extra:
             spare = max(2 * extra, 256)
             self._faces = Faces.of([(quads, 0.0), (caps, 0.0), (lamps, lamp_bias)], spare_faces=spare)
-            self._static, self._n = (quads, caps), len(self._faces) - spare
+            self._static, self._n = (quads, caps, lamps), len(self._faces) - spare
         faces, n = self._faces, self._n
-        faces.rgb[n - len(lamps):n], faces.cls[n - len(lamps):n] = lamps.rgb, lamps.cls
+        faces.rgb[n - len(lit):n], faces.cls[n - len(lit):n] = lit.rgb, lit.cls
         return faces.head(builder.write(actors, faces, n))
