@@ -276,13 +276,14 @@ def obstacle_faces(obstacles: tuple[Obstacle, ...]) -> tuple[FaceSet, FaceSet]:
 class Lamps:
     """Three lamp quads per light strip (red, yellow, green from the top), facing oncoming traffic.
 
-    faces: unlit FaceSet of 3K quads; strip: (3K,) index into the LightStrips; slot: (3K,) 0/1/2.
+    faces: unlit FaceSet of 3K quads; strip: (3K,) index into the LightStrips; slot: (3K,) 0/1/2;
+    grid: a FaceGrid over ``faces`` (None on a subset), so a frame takes only the lamps near the ego.
     """
 
     faces: FaceSet
     strip: np.ndarray
     slot: np.ndarray
-    grid: FaceGrid | None = None  # over ``faces``, for :meth:`near_cached`
+    grid: FaceGrid | None = None
 
     def near_cached(self, xy, radius_m: float) -> "Lamps":
         """The lamps near ``xy`` (a superset within ``radius_m``, memoised as :meth:`FaceGrid.near_cached`
