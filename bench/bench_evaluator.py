@@ -25,6 +25,7 @@ Targets: b / a >= 0.7 (issue 2), c / b >= 0.4 (issue 5).
 from __future__ import annotations
 
 import argparse
+import collections
 import multiprocessing
 import time
 from pathlib import Path
@@ -62,21 +63,22 @@ def drive(scenario, route_id: str | None, ticks: int, callback: Callback, sensor
                 EpisodeConfig(max_ticks=ticks), scenario.seed)
 
 
-_STEP_S = [0.0]  # seconds spent in SumoSession.step since the chunk began (closed-loop workers)
+def time_calls(owner, attr: str, seconds: collections.Counter, label: str) -> None:
+    """Make ``owner.attr`` add the wall time of each call to ``seconds[label]`` (two clock reads a call)."""
+    inner = getattr(owner, attr)
 
-
-def _time_sumo_steps() -> None:
-    """Make SumoSession.step add its wall time to ``_STEP_S`` (two clock reads a tick)."""
-    inner = SumoSession.step
-
-    def step(self):
+    def wrapper(*args, **kwargs):
         t0 = time.perf_counter()
         try:
-            inner(self)
+            return inner(*args, **kwargs)
         finally:
-            _STEP_S[0] += time.perf_counter() - t0
+            seconds[label] += time.perf_counter() - t0
 
-    SumoSession.step = step
+    setattr(owner, attr, wrapper)
+
+
+#: closed-loop workers: _STEP_S["step"] is the time spent in SumoSession.step since the chunk began
+_STEP_S: collections.Counter = collections.Counter()
 
 
 class _Lockstep(Callback):
@@ -88,9 +90,9 @@ class _Lockstep(Callback):
 
     def on_step(self, step) -> None:
         if self.ticks % self.chunk == 0:  # a chunk boundary: report (or say ready), then wait for the go
-            self.conn.send((time.perf_counter() - self.t0, _STEP_S[0]) if self.ticks else "ready")
+            self.conn.send((time.perf_counter() - self.t0, _STEP_S["step"]) if self.ticks else "ready")
             self.conn.recv()
-            _STEP_S[0] = 0.0
+            _STEP_S["step"] = 0.0
             self.t0 = time.perf_counter()
         self.ticks += 1
 
@@ -112,7 +114,7 @@ def _worker(kind: str, cfg_path: str, route_id: str | None, chunks: int, chunk: 
                 wall = time.perf_counter() - t0
                 conn.send((wall, wall))
     else:
-        _time_sumo_steps()
+        time_calls(SumoSession, "step", _STEP_S, "step")
         drive(scenario, route_id, chunks * chunk, _Lockstep(conn, chunk), sensors=kind == "sensors")
     while conn.poll(None):  # the route ended early: answer every further go with None
         conn.recv()

@@ -40,16 +40,7 @@ PHASES = [  # (owner, attribute, label)
 def timed(seconds: collections.Counter):
     """Replace each phase by a wrapper that adds its wall time to ``seconds[label]``."""
     for owner, attr, label in PHASES:
-        inner = getattr(owner, attr)
-
-        def wrapper(*args, _inner=inner, _label=label, **kwargs):
-            t0 = time.perf_counter()
-            try:
-                return _inner(*args, **kwargs)
-            finally:
-                seconds[_label] += time.perf_counter() - t0
-
-        setattr(owner, attr, wrapper)
+        bench_evaluator.time_calls(owner, attr, seconds, label)
 
 
 class _Clock(Callback):
