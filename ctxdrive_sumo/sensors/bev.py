@@ -119,7 +119,8 @@ def draw_actors(image: np.ndarray, snapshot: WorldSnapshot, m: np.ndarray, cfg: 
     rows = actors.boxes
     if cfg.draw_ego:
         ex, ey = float(ego.xy[0]), float(ego.xy[1])
-        rows = rows + [(ex, ey, ego.yaw, ego.length, ego.width, ego.z, ego.height, 0.0, ego.speed_mps, _CAR)]
+        rows = rows + [(ex, ey, ego.yaw, ego.length, ego.width, ego.z, ego.height,
+                        0.5 * math.hypot(ego.length, ego.width), ego.speed_mps, _CAR)]  # an Actors.boxes row
     if not rows:
         return
     b = np.array(rows, dtype=np.float64)  # (N, 10): x, y, yaw, length, width, z, height, radius, speed, kind

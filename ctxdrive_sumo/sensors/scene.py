@@ -124,12 +124,9 @@ class FaceGrid:
         d = np.hypot(*(self.faces.centre[idx, :2] - xy).T) - self.faces.radius[idx]
         return np.sort(idx[d < radius_m])
 
-    def near(self, xy, radius_m: float) -> FaceSet:
-        """The faces whose bounding sphere reaches within ``radius_m`` of ``xy`` (2-D)."""
-        return take_faces(self.faces, self.near_indices(xy, radius_m)) if self._cells else self.faces
-
     def near_cached(self, xy, radius_m: float, slack_m: float = 10.0) -> FaceSet:
-        """A superset of ``near(xy, radius_m)``: the memoised faces near a point within ``slack_m``."""
+        """A superset of the faces ``near_indices(xy, radius_m)``: the memoised faces near a point within
+        ``slack_m``."""
         return self.near_cached_indexed(xy, radius_m, slack_m)[1]
 
     def near_cached_indexed(self, xy, radius_m: float, slack_m: float = 10.0) -> tuple[np.ndarray, FaceSet]:
