@@ -96,7 +96,7 @@ def grid_snapshots(world: WorldMap, frames: int, n_actors: int = 30, seed: int =
             size = (0.3, 0.5, 1.7) if ped[i] else (4.6, 1.9, 1.5)
             rows.append((f"a{k}", "t", int(kind), float(pts[i, 0]), float(pts[i, 1]), 0.0, float(yaws[i]), 5.0,
                          *size, ids[i], 0.0, 0))
-        ego = EgoState(ego_xy, 0.0, 0.0, 8.0, 0.0, 0.0, 4.6, 1.9, 1.5, "", 0.0)
+        ego = EgoState(float(ego_xy[0]), float(ego_xy[1]), 0.0, 0.0, 8.0, 0.0, 0.0, 4.6, 1.9, 1.5, "", 0.0)
         snaps.append(WorldSnapshot(t, 0.05, ego, Actors.from_rows(rows), {tls: "G" * 40 for tls in world.tls_ids}))
     return snaps
 

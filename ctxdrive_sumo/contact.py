@@ -30,7 +30,8 @@ from ctxdrive_sumo.world.map import WorldMap
 class _Pose(NamedTuple):
     """The ego box at a trial pose: the fields the contact kernels read from an EgoState."""
 
-    xy: tuple[float, float]
+    x: float
+    y: float
     z: float
     yaw: float
     length: float
@@ -50,7 +51,7 @@ class ContactModel:
     def _solids(self, snap: WorldSnapshot, x: float, y: float, yaw: float) -> dict[tuple[str, object], tuple]:
         """What the ego box at (x, y, yaw) overlaps: key -> centre (x, y) of the thing."""
         e = snap.ego
-        ego = _Pose((x, y), e.z, yaw, e.length, e.width, e.height)
+        ego = _Pose(x, y, e.z, yaw, e.length, e.width, e.height)
         hits = {("layout", i): tuple(self._centres[i]) for i in self._obstacles.contacts(ego)}
         actors = snap.actors
         for i in actor_contacts(ego, actors):
@@ -63,7 +64,7 @@ class ContactModel:
         if not new:
             return proposed
         ego = snap.ego
-        x, y = float(ego.xy[0]), float(ego.xy[1])
+        x, y = ego.x, ego.y
         old = self._solids(snap, x, y, ego.yaw)
         stop = dict(speed_mps=0.0, accel_mps2=-ego.speed_mps / self._dt)
         if new.keys() - old.keys():  # an impact: reach it, and the crash stops the car

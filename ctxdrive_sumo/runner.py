@@ -68,7 +68,7 @@ def agent_route(plan: RoutePlan, world: WorldMap, privileged: bool) -> AgentRout
 def build_observation(snap: WorldSnapshot, planner: TargetPointPlanner, world: WorldMap,
                       sensors: dict, privileged: bool) -> Observation:
     ego = snap.ego
-    x, y = float(ego.xy[0]), float(ego.xy[1])
+    x, y = ego.x, ego.y
     target, command = planner.update((x, y))
     c, s = math.cos(ego.yaw), math.sin(ego.yaw)
     dx, dy = float(target[0]) - x, float(target[1]) - y

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import numpy as np
 
 from ctxdrive_sumo.sim.snapshot import ActorKind, Actors, EgoState, WorldSnapshot
 
@@ -12,7 +11,7 @@ PED_SIZE = (0.3, 0.5, 1.7)
 
 
 def ego(x: float, y: float, yaw: float = 0.0, z: float = 0.0) -> EgoState:
-    return EgoState(np.array([x, y], dtype=np.float64), z, yaw, 5.0, 0.0, 0.0, 4.6, 1.9, 1.5, "", 0.0)
+    return EgoState(float(x), float(y), z, yaw, 5.0, 0.0, 0.0, 4.6, 1.9, 1.5, "", 0.0)
 
 
 def actor(actor_id: str, kind: ActorKind, x: float, y: float, yaw: float = 0.0, z: float = 0.0,

@@ -31,7 +31,7 @@ def make_plan(world, *points, rid="r", town="test"):
 
 
 def ego(x, y, yaw=0.0, speed=5.0, z=0.0, lane_id=""):
-    return EgoState(xy=np.array([x, y], dtype=np.float64), z=z, yaw=yaw, speed_mps=speed, accel_mps2=0.0,
+    return EgoState(x=float(x), y=float(y), z=z, yaw=yaw, speed_mps=speed, accel_mps2=0.0,
                     steer_rad=0.0, length=EGO_L, width=EGO_W, height=EGO_H, lane_id=lane_id, lane_pos=0.0)
 
 

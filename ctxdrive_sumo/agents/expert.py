@@ -156,7 +156,7 @@ class ExpertAgent(Agent):
             raise RuntimeError("the expert needs set_route() and a privileged observation")
         cfg = self.config
         ego = snap.ego
-        s_ego = self._tracker.locate(ego.xy)
+        s_ego = self._tracker.locate((ego.x, ego.y))
         v = max(0.0, ego.speed_mps)
         self._v_now = v
         s_front = s_ego + 0.5 * ego.length
@@ -173,7 +173,7 @@ class ExpertAgent(Agent):
             self._wait_time = 0.0
         limits.append(yield_v)
         target = max(0.0, min(limits))
-        steer = self._tracker.steer(ego.xy, ego.yaw, v)
+        steer = self._tracker.steer((ego.x, ego.y), ego.yaw, v)
         return self._longitudinal(target, v, steer)
 
     def _profile_speed(self, s_ego: float, v: float) -> float:

@@ -118,7 +118,7 @@ def draw_actors(image: np.ndarray, snapshot: WorldSnapshot, m: np.ndarray, cfg: 
     actors, ego = snapshot.actors, snapshot.ego
     rows = actors.boxes
     if cfg.draw_ego:
-        ex, ey = float(ego.xy[0]), float(ego.xy[1])
+        ex, ey = ego.x, ego.y
         rows = rows + [(ex, ey, ego.yaw, ego.length, ego.width, ego.z, ego.height,
                         0.5 * math.hypot(ego.length, ego.width), ego.speed_mps, _CAR)]  # an Actors.boxes row
     if not rows:
@@ -126,7 +126,7 @@ def draw_actors(image: np.ndarray, snapshot: WorldSnapshot, m: np.ndarray, cfg: 
     b = np.array(rows, dtype=np.float64)  # (N, 10): x, y, yaw, length, width, z, height, radius, speed, kind
     length, width = b[:, 3], b[:, 4]
     reach = cfg.radius_m + 0.5 * np.hypot(length, width)
-    keep = (np.hypot(b[:, 0] - ego.xy[0], b[:, 1] - ego.xy[1]) <= reach) & (np.abs(b[:, 5] - ego.z) <= cfg.max_dz_m)
+    keep = (np.hypot(b[:, 0] - ego.x, b[:, 1] - ego.y) <= reach) & (np.abs(b[:, 5] - ego.z) <= cfg.max_dz_m)
     if not keep.any():
         return
     peds = b[keep, 9] == _PEDESTRIAN

@@ -16,7 +16,6 @@ import shutil
 from dataclasses import dataclass
 from pathlib import Path
 
-import numpy as np
 import sumo
 
 from ctxdrive_sumo.control import Control
@@ -220,7 +219,7 @@ class SumoSession:
         if not own:
             raise SimulationError("the ego vehicle left the SUMO simulation")
         ego_state = EgoState(
-            xy=np.array((ego.x, ego.y)), z=float(own[C.VAR_POSITION3D][2]), yaw=ego.yaw, speed_mps=ego.speed_mps,
+            x=ego.x, y=ego.y, z=float(own[C.VAR_POSITION3D][2]), yaw=ego.yaw, speed_mps=ego.speed_mps,
             accel_mps2=ego.accel_mps2, steer_rad=ego.steer_rad, length=spec.length_m, width=spec.width_m,
             height=spec.height_m, lane_id=own[C.VAR_LANE_ID], lane_pos=float(own[C.VAR_LANEPOSITION]),
             control=control)

@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from enum import IntEnum
+from functools import cached_property
 from typing import Mapping
 
 import numpy as np
@@ -130,7 +131,8 @@ class EgoState:
     """The ego vehicle after the last dynamics update.
 
     Attributes:
-        xy: (2,) float64 box centre, world frame, m.  z: elevation, m.
+        x, y: box centre, world frame, m (plain floats; ``xy`` is the same point as a read-only
+            (2,) float64 array).  z: elevation, m.
         yaw: rad CCW from east.  speed_mps: signed speed along the heading (negative when reversing).
         accel_mps2: longitudinal acceleration of the last tick.
         steer_rad: road-wheel steering angle of the bicycle model (positive = left).
@@ -139,7 +141,8 @@ class EgoState:
         control: the Control applied during the last tick.
     """
 
-    xy: np.ndarray
+    x: float
+    y: float
     z: float
     yaw: float
     speed_mps: float
@@ -151,6 +154,12 @@ class EgoState:
     lane_id: str
     lane_pos: float
     control: Control = field(default_factory=Control)
+
+    @cached_property
+    def xy(self) -> np.ndarray:
+        """(2,) float64 box centre, built on first use: the per-tick kernels read ``x`` and ``y``,
+        since indexing a numpy array costs more than their arithmetic."""
+        return frozen_array((self.x, self.y), np.float64)
 
 
 @dataclass(frozen=True, eq=False)

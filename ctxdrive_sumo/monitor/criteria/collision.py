@@ -38,13 +38,13 @@ OBSTACLE_QUERY_MARGIN_M = 8.0
 def actor_contacts(ego: EgoState, actors: Actors) -> list[int]:
     """Indices of actors whose boxes overlap the ego's (2-D box and vertical extent), nearest first.
 
-    ``ego`` is anything with ``xy, z, yaw, length, width, height`` (an EgoState or a
+    ``ego`` is anything with ``x, y, z, yaw, length, width, height`` (an EgoState or a
     proposed pose).  A bounding-circle test per actor leaves the exact separating-axis
     test to the few actors that can touch the ego.
     """
     if len(actors) == 0:
         return []
-    ex, ey, z0, z1 = float(ego.xy[0]), float(ego.xy[1]), ego.z, ego.z + ego.height
+    ex, ey, z0, z1 = ego.x, ego.y, ego.z, ego.z + ego.height
     r_ego = 0.5 * math.hypot(ego.length, ego.width)
     box, hits = None, []
     for i, (x, y, yaw, length, width, z, height, radius, _, _) in enumerate(actors.boxes):
@@ -78,7 +78,7 @@ class ObstacleSet:
 
     def contacts(self, ego: EgoState) -> list[int]:
         """Indices of obstacles the ego box overlaps (exact polygon test after a bounds prefilter)."""
-        x, y = float(ego.xy[0]), float(ego.xy[1])
+        x, y = ego.x, ego.y
         cand = self.grid.query((x, y))
         if not cand:
             return []
@@ -116,7 +116,7 @@ class Collision(Criterion):
         self.locations: list[tuple[float, float]] = []
 
     def _forget(self, snap: WorldSnapshot) -> None:
-        cfg, x, y = self.ctx.config, float(snap.ego.xy[0]), float(snap.ego.xy[1])
+        cfg, x, y = self.ctx.config, snap.ego.x, snap.ego.y
         if self.locations:
             self.locations = [p for p in self.locations
                               if (p[0] - x) ** 2 + (p[1] - y) ** 2 <= cfg.collision_max_area_m ** 2]
@@ -143,7 +143,7 @@ class Collision(Criterion):
         if not contacts:
             return []
         cfg = self.ctx.config
-        x, y, z = float(snap.ego.xy[0]), float(snap.ego.xy[1]), float(snap.ego.z)
+        x, y, z = snap.ego.x, snap.ego.y, snap.ego.z
         events = []
         for etype, other_id, other_type, static in contacts:
             if not static and other_id == self.last_id:

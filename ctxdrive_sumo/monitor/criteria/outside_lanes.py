@@ -105,14 +105,15 @@ class OutsideRouteLanes(Criterion):
 
     def update(self, snap: WorldSnapshot) -> list[Event]:
         cfg, ego = self.ctx.config, snap.ego
-        if inside_route_lane(ego.xy, ego.yaw, ego.z, self.ctx, self.index, cfg.outside_allowed_m,
+        xy = (ego.x, ego.y)
+        if inside_route_lane(xy, ego.yaw, ego.z, self.ctx, self.index, cfg.outside_allowed_m,
                              cfg.lane_dz_max_m):
             self.off_road, self.wrong_lane = False, False
         else:
-            hit = self._lanes.nearest(ego.xy, ego.z, cfg.lane_dz_max_m)
+            hit = self._lanes.nearest(xy, ego.z, cfg.lane_dz_max_m)
             self.off_road, self.wrong_lane = classify_lane_position(hit, ego.yaw, cfg.outside_allowed_m,
                                                                     cfg.wrong_lane_angle_deg)
-        self.index, added = passed_chain_length(ego.xy, self.ctx, self.index, cfg.outside_window)
+        self.index, added = passed_chain_length(xy, self.ctx, self.index, cfg.outside_window)
         self.total_m += added
         if self.off_road or self.wrong_lane:
             self.wrong_m += added
@@ -126,6 +127,6 @@ class OutsideRouteLanes(Criterion):
         if self.wrong_m <= 0 or snap is None:
             return []
         pct = self.pct
-        x, y, z = float(snap.ego.xy[0]), float(snap.ego.xy[1]), float(snap.ego.z)
+        x, y, z = snap.ego.x, snap.ego.y, snap.ego.z
         return [self.event(EventType.OUTSIDE_ROUTE_LANES, snap, x, y, z, outside_pct=pct,
                            distance_m=self.wrong_m, message=outside_lanes_message(self.wrong_m, pct))]

@@ -39,13 +39,12 @@ class RouteCompletion(Criterion):
         if self.completed:
             return []
         ctx, cfg = self.ctx, self.ctx.config
-        j = last_passed_index(snap.ego.xy, ctx.points, ctx.forwards, self.index,
+        j = last_passed_index((snap.ego.x, snap.ego.y), ctx.points, ctx.forwards, self.index,
                               min(self.index + cfg.completion_window + 1, len(ctx.points)))
         if j >= 0:
             self.index = j
             self.pct = 100.0 * ctx.s_list[j] / ctx.s_list[-1]
-        ex, ey = snap.ego.xy
-        dist = math.dist((float(ex), float(ey), snap.ego.z), ctx.xyz_list[-1])
+        dist = math.dist((snap.ego.x, snap.ego.y, snap.ego.z), ctx.xyz_list[-1])
         if self.pct > cfg.completion_pct and dist < cfg.completion_distance_m:
             self.completed = True
             self.pct = 100.0
@@ -79,7 +78,7 @@ class RouteDeviation(Criterion):
         if self.failed:
             return []
         ctx, cfg = self.ctx, self.ctx.config
-        closest, dist = nearest_in_window(snap.ego.xy, ctx.points, self.index,
+        closest, dist = nearest_in_window((snap.ego.x, snap.ego.y), ctx.points, self.index,
                                           min(self.index + cfg.deviation_window + 1, len(ctx.points)))
         off_route = dist >= cfg.deviation_max_m
         if not off_route:
@@ -93,7 +92,7 @@ class RouteDeviation(Criterion):
         if not off_route:
             return []
         self.failed = True
-        x, y, z = float(snap.ego.xy[0]), float(snap.ego.xy[1]), float(snap.ego.z)
+        x, y, z = snap.ego.x, snap.ego.y, snap.ego.z
         return [self.event(EventType.ROUTE_DEVIATION, snap, x, y, z, message=deviation_message(x, y, z))]
 
     @property
@@ -127,7 +126,7 @@ class AgentBlocked(Criterion):
         if self.ctx.seconds(snap.tick - self.last_moving_tick) <= cfg.blocked_time_s:
             return []
         self.failed = True
-        x, y, z = float(snap.ego.xy[0]), float(snap.ego.xy[1]), float(snap.ego.z)
+        x, y, z = snap.ego.x, snap.ego.y, snap.ego.z
         return [self.event(EventType.AGENT_BLOCKED, snap, x, y, z, message=blocked_message(x, y, z))]
 
     @property
@@ -155,7 +154,7 @@ class RouteTimeout(Criterion):
         if self.fired or snap.tick < self.timeout_tick:
             return []
         self.fired = True
-        x, y, z = float(snap.ego.xy[0]), float(snap.ego.xy[1]), float(snap.ego.z)
+        x, y, z = snap.ego.x, snap.ego.y, snap.ego.z
         return [self.event(EventType.ROUTE_TIMEOUT, snap, x, y, z, message=TIMEOUT_MESSAGE)]
 
     @property

@@ -112,15 +112,16 @@ class StopSign(Criterion):
 
     def update(self, snap: WorldSnapshot) -> list[Event]:
         ego, cfg = snap.ego, self.ctx.config
+        xy = (ego.x, ego.y)
         if self.target is None:
-            self.target = self._scan(ego.xy, ego.yaw, None)
+            self.target = self._scan(xy, ego.yaw, None)
             self.completed = False
             if self.target is None:
                 return []
         if abs(ego.speed_mps) < cfg.stop_speed_mps:
             self.completed = True
         m = self.target
-        if self.stops.past_line(m, ego.xy):
+        if self.stops.past_line(m, xy):
             ran = not self.completed
             self.target, self.completed = None, False
             if not ran:
@@ -130,7 +131,7 @@ class StopSign(Criterion):
             z = float(self.ctx.world.lanes[self.stops.lane_ids[m]].shape[-1, 2])
             return [self.event(EventType.STOP_SIGN, snap, x, y, z, other_actor_id=stop_id,
                                other_actor_type="stop", message=stop_message(stop_id, x, y, z))]
-        again = self._scan(ego.xy, ego.yaw, self.stops.stop_ids[m])
+        again = self._scan(xy, ego.yaw, self.stops.stop_ids[m])
         if again is None:
             self.target, self.completed = None, False
         else:

@@ -137,11 +137,12 @@ class RedLight(Criterion):
 
     def update(self, snap: WorldSnapshot) -> list[Event]:
         cfg, ego = self.ctx.config, snap.ego
-        if not self.lines.grid.query(ego.xy):  # no stop line near: the common case
+        xy = (ego.x, ego.y)
+        if not self.lines.grid.query(xy):  # no stop line near: the common case
             return []
-        near, far, heading = ego_tail(ego.xy, ego.yaw, ego.length, cfg.red_light_tail_near_frac,
+        near, far, heading = ego_tail(xy, ego.yaw, ego.length, cfg.red_light_tail_near_frac,
                                       cfg.red_light_tail_far_m)
-        for m in self.lines.crossed(near, far, heading, ego.xy, cfg.red_light_distance_m):
+        for m in self.lines.crossed(near, far, heading, xy, cfg.red_light_distance_m):
             light = self.lines.light_ids[m]
             if light == self.last_light_id:
                 continue
