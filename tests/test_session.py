@@ -105,3 +105,23 @@ def test_snapshot_has_every_light_near_the_ego_and_drops_far_ones(grid_net, tmp_
             session.apply_ego(ego)
             session.step()
     assert dropped > 0  # far lights were left out
+
+
+def test_snapshot_of_an_ego_off_the_network(follow_scenario):
+    """Off the road SUMO maps the ego to no lane and leaves it out of its own context results:
+    the snapshot then reads its z and lane directly, and still sees the actors around it."""
+    world = load_world(follow_scenario.net_path)
+    plan = plan_route(world, follow_scenario.read_routes()[0])
+    with SumoSession(follow_scenario, SessionConfig(seed=0), EgoVehicleSpec()) as session:
+        session.step()
+        ego = session.spawn_ego(plan)
+        session.step()
+        on_road = session.snapshot(0, ego, Control())
+        ego = EgoDynamicsState(x=100.0, y=-30.0, yaw=0.0)  # 28 m south of the road's edge
+        session.apply_ego(ego)
+        session.step()
+        off_road = session.snapshot(1, ego, Control())
+    assert on_road.ego.lane_id == "WE_1"
+    assert off_road.ego.lane_id == "" and off_road.ego.xy == pytest.approx([100.0, -30.0])
+    assert isinstance(off_road.ego.z, float) and isinstance(off_road.ego.lane_pos, float)
+    assert off_road.actors.ids == ("walker",)  # 34 m away; the follower is still far behind

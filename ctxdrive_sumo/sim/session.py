@@ -5,8 +5,8 @@ seed, inserts the ego as a SUMO vehicle of a dedicated type (so background
 traffic sees and follows it), moves it every tick with ``moveToXY(keepRoute=2)``
 from the ego dynamics, and turns each tick into a frozen
 :class:`~ctxdrive_sumo.sim.snapshot.WorldSnapshot` from subscriptions (a context
-subscription around the ego for vehicles and persons, one per traffic light near it),
-never by polling actors one by one.
+subscription around the ego for vehicles, the ego included, and persons; one per
+traffic light near it), never by polling actors one by one.
 """
 
 from __future__ import annotations
@@ -160,8 +160,7 @@ class SumoSession:
         api.vehicle.setLaneChangeMode(EGO_ID, 0)
         state = EgoDynamicsState(x=float(x), y=float(y), yaw=yaw)
         self.apply_ego(state)
-        # its own subscription: the ego is missing from its context results when it is off the network
-        api.vehicle.subscribe(EGO_ID, [C.VAR_POSITION3D, C.VAR_LANE_ID, C.VAR_LANEPOSITION])
+        # the ego's own z and lane come from its entry in its vehicle context (see snapshot)
         r = self.config.context_radius_m
         api.vehicle.subscribeContext(EGO_ID, C.CMD_GET_VEHICLE_VARIABLE, r, [
             C.VAR_POSITION3D, C.VAR_ANGLE, C.VAR_SPEED, C.VAR_TYPE, C.VAR_LANE_ID, C.VAR_LANEPOSITION,
@@ -215,9 +214,8 @@ class SumoSession:
         """The world at ``tick``: the ego from the dynamics (SUMO adds z and the lane it mapped
         the ego to), the actors and lights from the subscriptions."""
         C, spec = self._C, self.ego_spec
-        own = self._api.vehicle.getSubscriptionResults(EGO_ID)
-        if not own:
-            raise SimulationError("the ego vehicle left the SUMO simulation")
+        results = self._api.vehicle.getContextSubscriptionResults(EGO_ID)
+        own = results.get(EGO_ID) or self._ego_off_network()
         ego_state = EgoState(
             x=ego.x, y=ego.y, z=float(own[C.VAR_POSITION3D][2]), yaw=ego.yaw, speed_mps=ego.speed_mps,
             accel_mps2=ego.accel_mps2, steer_rad=ego.steer_rad, length=spec.length_m, width=spec.width_m,
@@ -225,8 +223,16 @@ class SumoSession:
             control=control)
         tls = {tid: res[self._tls_var] for tid, res in self._api.trafficlight.getAllSubscriptionResults().items()}
         return WorldSnapshot(tick=tick, step_length_s=self.scenario.step_length_s, ego=ego_state,
-                             actors=self._actors(self._api.vehicle.getContextSubscriptionResults(EGO_ID)),
-                             tls_states=tls)
+                             actors=self._actors(results), tls_states=tls)
+
+    def _ego_off_network(self) -> dict:
+        """The ego's variables when SUMO has it off the network: the context results of a vehicle
+        on no lane leave it out (only an agent that leaves the road gets here)."""
+        v, C = self._api.vehicle, self._C
+        if EGO_ID not in v.getIDList():
+            raise SimulationError("the ego vehicle left the SUMO simulation")
+        return {C.VAR_POSITION3D: v.getPosition3D(EGO_ID), C.VAR_LANE_ID: v.getLaneID(EGO_ID),
+                C.VAR_LANEPOSITION: v.getLanePosition(EGO_ID)}
 
     def _type(self, type_id: str) -> tuple[float, float, float, int]:
         info = self._type_cache.get(type_id)
