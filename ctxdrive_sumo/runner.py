@@ -71,7 +71,8 @@ def build_observation(snap: WorldSnapshot, planner: TargetPointPlanner, world: W
     x, y = ego.x, ego.y
     target, command = planner.update((x, y))
     c, s = math.cos(ego.yaw), math.sin(ego.yaw)
-    dx, dy = float(target[0]) - x, float(target[1]) - y
+    tx, ty, _ = target.tolist()
+    dx, dy = tx - x, ty - y
     return Observation(
         tick=snap.tick, time_s=snap.time_s, speed_mps=ego.speed_mps,
         gps=np.array(world_point_to_gps(world, x, y, ego.z)), compass_rad=yaw_to_compass(ego.yaw),

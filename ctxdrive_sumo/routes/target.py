@@ -33,6 +33,7 @@ class TargetPointPlanner:
     def __init__(self, sparse: SparsePlan, config: TargetPlannerConfig = TargetPlannerConfig()):
         self._xyz = np.array(sparse.xyz, dtype=np.float64)
         self._xyz.setflags(write=False)  # rows are handed to the agent as they are
+        self._rows = list(self._xyz)  # the same rows, taken once: indexing the array every tick costs more
         self._options = [int(o) for o in sparse.options]
         self._x, self._y = self._xyz[:, 0].tolist(), self._xyz[:, 1].tolist()
         # length of the step into each point (plain floats: the loop below runs every tick)
@@ -46,7 +47,7 @@ class TargetPointPlanner:
 
     def update(self, ego_xy) -> tuple[np.ndarray, int]:
         if self.remaining == 1:
-            return self._xyz[self._first], self._options[self._first]
+            return self._rows[self._first], self._options[self._first]
         ex, ey = float(ego_xy[0]), float(ego_xy[1])
         X, Y, step, cfg = self._x, self._y, self._step_m, self._config
         pop_to, farthest, acc = 0, -math.inf, 0.0
@@ -59,4 +60,4 @@ class TargetPointPlanner:
                 farthest, pop_to = d, k - self._first
         self._first = min(self._first + pop_to, len(X) - 2)
         nxt = self._first + 1
-        return self._xyz[nxt], self._options[nxt]
+        return self._rows[nxt], self._options[nxt]
