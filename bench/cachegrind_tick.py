@@ -3,8 +3,11 @@
     python bench/cachegrind_tick.py scenarios/town05_long.sumocfg [--ticks 300] [--jobs 2]
 
 Wall-clock ratios on a shared machine wander by several per cent between batches;
-cachegrind's counts do not (the same code gives the same counts), so this is the place
-to see what a change does to the work per tick and to the caches.  Each stage adds to
+cachegrind's counts barely do, so this is the place to see what a change does to the
+work per tick and to the caches.  The valgrind runs fix Python's hash seed: with a
+random one the counts of the same code differ by ~2 % between runs (dict and set
+layouts change); with it the miss counts repeat exactly and the instruction counts
+within ~0.5 %.  Compare two versions of the code in the same way.  Each stage adds to
 the one before:
 
     bare      bare libsumo stepping the scenario
@@ -25,6 +28,7 @@ default takes a few minutes.
 from __future__ import annotations
 
 import argparse
+import os
 import pickle
 import subprocess
 import sys
@@ -136,7 +140,8 @@ def main(argv=None) -> None:
             cmd = ["valgrind", "--tool=cachegrind", "--cache-sim=yes", f"--LL={args.l2}",
                    f"--cachegrind-out-file={out}", sys.executable, __file__, str(args.scenario),
                    "--stage", stage, "--ticks", str(ticks), "--record", str(record)]
-            subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            env = dict(os.environ, PYTHONHASHSEED="0")  # reproducible counts (see the module docstring)
+            subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
             return job, read_counts(out)
 
         jobs = [(stage, n) for stage in STAGES for n in (SHORT, SHORT + args.ticks)]
