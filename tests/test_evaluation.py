@@ -92,7 +92,8 @@ def all_red(cfg: Path, folder: Path) -> Path:
     add.write_text("<additional>\n" + "\n".join(lights) + "\n</additional>\n")
     text = cfg.read_text()
     for name in ("town05.net.xml", "town05.vehicles.rou.xml", "town05.persons.rou.xml", "town05.obstacles.add.xml"):
-        text = text.replace(f'"{name}', f'"{REPO / "scenarios" / name}').replace(f",{name}", f",{REPO / 'scenarios' / name}")
+        path = REPO / "scenarios" / name
+        text = text.replace(f'"{name}', f'"{path}').replace(f",{name}", f",{path}")
     text = text.replace('town05.obstacles.add.xml"/>', f'town05.obstacles.add.xml,{add}"/>')
     out = folder / "town05_allred.sumocfg"
     out.write_text(text)
@@ -150,8 +151,10 @@ def test_agent_raising_in_set_route_fails_only_that_route(agents, cross_net, tmp
 
 
 TRAFFIC = """<vType id="car" vClass="passenger" sigma="0.5"/>
-<flow id="ns" type="car" begin="0" end="300" period="5" departLane="best" departSpeed="max"><route edges="NC CS"/></flow>
-<flow id="ew" type="car" begin="0" end="300" probability="0.15" departLane="best" departSpeed="max"><route edges="EC CW"/></flow>
+<flow id="ns" type="car" begin="0" end="300" period="5"
+      departLane="best" departSpeed="max"><route edges="NC CS"/></flow>
+<flow id="ew" type="car" begin="0" end="300" probability="0.15"
+      departLane="best" departSpeed="max"><route edges="EC CW"/></flow>
 <personFlow id="walk" begin="0" end="300" period="10"><walk edges="WC CN"/></personFlow>"""
 
 ROUTES = {"1": [(-120, -4.8, 0), (120, -4.8, 0)],

@@ -95,10 +95,14 @@ def test_full_stop_at_stop_sign(stop_net, tmp_path):
 
 
 TRAFFIC = """<vType id="car" vClass="passenger"/>
-<flow id="ns" type="car" begin="0" end="400" period="7" departLane="best" departSpeed="max"><route edges="NC CS"/></flow>
-<flow id="sn" type="car" begin="3" end="400" period="9" departLane="best" departSpeed="max"><route edges="SC CN"/></flow>
-<flow id="ew" type="car" begin="0" end="400" period="6" departLane="best" departSpeed="max"><route edges="EC CW"/></flow>
-<flow id="lead" type="car" begin="0" end="400" period="11" departLane="best" departSpeed="max"><route edges="WC CE"/></flow>
+<flow id="ns" type="car" begin="0" end="400" period="7"
+      departLane="best" departSpeed="max"><route edges="NC CS"/></flow>
+<flow id="sn" type="car" begin="3" end="400" period="9"
+      departLane="best" departSpeed="max"><route edges="SC CN"/></flow>
+<flow id="ew" type="car" begin="0" end="400" period="6"
+      departLane="best" departSpeed="max"><route edges="EC CW"/></flow>
+<flow id="lead" type="car" begin="0" end="400" period="11"
+      departLane="best" departSpeed="max"><route edges="WC CE"/></flow>
 <personFlow id="walk_n" begin="0" end="400" period="9"><walk edges="WC CN"/></personFlow>
 <personFlow id="walk_s" begin="2" end="400" period="13"><walk edges="EC CS"/></personFlow>"""
 

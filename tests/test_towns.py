@@ -336,6 +336,6 @@ def test_key_points_are_spaced_like_leaderboard_routes():
 def test_every_cfg_opens_in_sumo_gui():
     """sumo-gui opens each sumocfg unchanged (on a virtual display) and runs its first 2 s."""
     for cfg in CFGS:
-        proc = subprocess.run(["xvfb-run", "-a", _sumo_bin("sumo-gui"), "-c", str(cfg), "--start", "--quit-on-end", "--end", "2"],
-                              capture_output=True, text=True, timeout=120)
+        cmd = ["xvfb-run", "-a", _sumo_bin("sumo-gui"), "-c", str(cfg), "--start", "--quit-on-end", "--end", "2"]
+        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
         assert proc.returncode == 0, (cfg.name, proc.stderr[-500:])
