@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import math
 
 import numpy as np
@@ -28,14 +29,21 @@ def follow_scenario(lane_net, tmp_path_factory):
     return load_scenario(cfg)
 
 
-def test_background_car_follows_the_slow_ego(follow_scenario):
-    world = load_world(follow_scenario.net_path)
-    plan = plan_route(world, follow_scenario.read_routes()[0])
-    spec = EgoVehicleSpec()
-    with SumoSession(follow_scenario, SessionConfig(seed=0), spec) as session:
+@contextlib.contextmanager
+def ego_on_route(scenario, spec: EgoVehicleSpec = EgoVehicleSpec()):
+    """A started session with the ego inserted at its first route's start, as the runner does it:
+    yields (session, the ego's dynamics state)."""
+    plan = plan_route(load_world(scenario.net_path), scenario.read_routes()[0])
+    with SumoSession(scenario, SessionConfig(seed=0), spec) as session:
         session.step()
         ego = session.spawn_ego(plan)
         session.step()
+        yield session, ego
+
+
+def test_background_car_follows_the_slow_ego(follow_scenario):
+    spec = EgoVehicleSpec()
+    with ego_on_route(follow_scenario, spec) as (session, ego):
         gaps, follower_speed = [], []
         for tick in range(int(40 / 0.05)):
             snap = session.snapshot(tick, ego, Control())
@@ -57,12 +65,7 @@ def test_background_car_follows_the_slow_ego(follow_scenario):
 
 
 def test_snapshot_conventions(follow_scenario):
-    world = load_world(follow_scenario.net_path)
-    plan = plan_route(world, follow_scenario.read_routes()[0])
-    with SumoSession(follow_scenario, SessionConfig(seed=0), EgoVehicleSpec()) as session:
-        session.step()
-        ego = session.spawn_ego(plan)
-        session.step()
+    with ego_on_route(follow_scenario) as (session, ego):
         snap = None
         for tick in range(60):
             snap = session.snapshot(tick, ego, Control())
@@ -110,12 +113,7 @@ def test_snapshot_has_every_light_near_the_ego_and_drops_far_ones(grid_net, tmp_
 def test_snapshot_of_an_ego_off_the_network(follow_scenario):
     """Off the road SUMO maps the ego to no lane and leaves it out of its own context results:
     the snapshot then reads its z and lane directly, and still sees the actors around it."""
-    world = load_world(follow_scenario.net_path)
-    plan = plan_route(world, follow_scenario.read_routes()[0])
-    with SumoSession(follow_scenario, SessionConfig(seed=0), EgoVehicleSpec()) as session:
-        session.step()
-        ego = session.spawn_ego(plan)
-        session.step()
+    with ego_on_route(follow_scenario) as (session, ego):
         on_road = session.snapshot(0, ego, Control())
         ego = EgoDynamicsState(x=100.0, y=-30.0, yaw=0.0)  # 28 m south of the road's edge
         session.apply_ego(ego)
