@@ -6,7 +6,10 @@
 Measures the steps per second of (a) bare libsumo stepping the scenario and (b) the
 evaluator driving the expert with the monitor and no sensors, and their ratio b / a;
 with ``--sensors`` also (c) the same closed loop rendering the BEV and the three
-cameras every tick, and the ratio c / b.
+cameras every tick, and the ratio c / b.  ``--stages`` adds two partial loops that
+replay the expert's recorded path, to show what each part costs on its own: "ego"
+moves the ego with ``moveToXY`` and keeps its subscriptions but reads nothing, and
+"snapshot" also builds the snapshot every tick (no agent, no monitor).
 
 It also splits each closed-loop tick into SUMO's ``simulationStep`` (timed inside the
 loop) and the evaluator's own work around it, next to bare SUMO's step.
@@ -32,14 +35,16 @@ from pathlib import Path
 
 import numpy as np
 
+from ctxdrive_sumo.agents.api import Agent
 from ctxdrive_sumo.agents.expert import ExpertAgent
+from ctxdrive_sumo.control import Control
 from ctxdrive_sumo.hooks import Callback, RouteStart, RunInfo
 from ctxdrive_sumo.monitor import Monitor, protocol_config
 from ctxdrive_sumo.routes import plan_route
 from ctxdrive_sumo.runner import EpisodeConfig, run_episode
 from ctxdrive_sumo.scenario import load_scenario
 from ctxdrive_sumo.sensors.suite import SensorSuite
-from ctxdrive_sumo.sim.dynamics import EgoVehicleSpec
+from ctxdrive_sumo.sim.dynamics import EgoDynamicsState, EgoVehicleSpec
 from ctxdrive_sumo.sim.session import SessionConfig, SumoSession
 from ctxdrive_sumo.world.map import load_world
 
@@ -61,6 +66,53 @@ def drive(scenario, route_id: str | None, ticks: int, callback: Callback, sensor
     suite = SensorSuite(world, SENSORS) if sensors else None
     run_episode(scenario, world, route, agent or ExpertAgent(), monitor, suite, (callback,),
                 EpisodeConfig(max_ticks=ticks), scenario.seed)
+
+
+class Recorder(Callback):
+    """Records the ego's pose and the control of every tick of a closed loop."""
+
+    def __init__(self):
+        self.poses, self.controls = [], []
+
+    def on_step(self, step) -> None:
+        e = step.snapshot.ego
+        self.poses.append((e.x, e.y, e.yaw))
+        self.controls.append(step.control)
+
+
+class ReplayAgent(Agent):
+    """Returns recorded controls in order: the expert's trajectory without the expert's cost."""
+
+    privileged = True
+
+    def __init__(self, controls):
+        self._controls = iter(controls)
+
+    def run_step(self, obs) -> Control:
+        return next(self._controls)
+
+
+def replay_ego(scenario, route_id: str | None, poses, snapshot: bool):
+    """The ego moved along recorded ``poses`` (from :class:`Recorder`) with its subscriptions, and
+    with ``snapshot`` the snapshot built every tick; no agent, no monitor.  A generator: the
+    first item (0.0) comes once SUMO and the ego are set up, each further one is a tick done,
+    the seconds its SUMO step took."""
+    world = load_world(scenario.net_path, scenario.additional_files)
+    spec = next(s for s in scenario.read_routes() if route_id in (None, s.route_id))
+    with SumoSession(scenario, SessionConfig(seed=scenario.seed), EgoVehicleSpec()) as session:
+        session.step()  # as the runner starts a route
+        session.spawn_ego(plan_route(world, spec))
+        session.step()
+        yield 0.0
+        for tick, (x, y, yaw) in enumerate(poses[1:], start=1):
+            pose = EgoDynamicsState(x=x, y=y, yaw=yaw)
+            session.apply_ego(pose)
+            t0 = time.perf_counter()
+            session.step()
+            step_s = time.perf_counter() - t0
+            if snapshot:
+                session.snapshot(tick, pose, Control())
+            yield step_s
 
 
 def time_calls(owner, attr: str, seconds: collections.Counter, label: str) -> None:
@@ -97,8 +149,8 @@ class _Lockstep(Callback):
         self.ticks += 1
 
 
-def _worker(kind: str, cfg_path: str, route_id: str | None, chunks: int, chunk: int, conn) -> None:
-    """One configuration ('bare', 'expert' or 'sensors'), run ``chunk`` ticks per go."""
+def _worker(kind: str, cfg_path: str, route_id: str | None, chunks: int, chunk: int, conn, poses=None) -> None:
+    """One configuration ('bare', 'ego', 'snapshot', 'expert' or 'sensors'), run ``chunk`` ticks per go."""
     import cv2  # noqa: PLC0415 - the sensors' OpenCV calls on one core, as bench_sensors measures them
 
     cv2.setNumThreads(1)
@@ -113,6 +165,15 @@ def _worker(kind: str, cfg_path: str, route_id: str | None, chunks: int, chunk: 
                 session.run_bare(chunk)
                 wall = time.perf_counter() - t0
                 conn.send((wall, wall))
+    elif kind in ("ego", "snapshot"):
+        ticks = replay_ego(scenario, route_id, poses, snapshot=kind == "snapshot")
+        next(ticks)  # set up
+        conn.send("ready")
+        for _ in range(chunks):
+            conn.recv()
+            t0 = time.perf_counter()
+            step_s = sum(next(ticks) for _ in range(chunk))
+            conn.send((time.perf_counter() - t0, step_s))
     else:
         time_calls(SumoSession, "step", _STEP_S, "step")
         drive(scenario, route_id, chunks * chunk, _Lockstep(conn, chunk), sensors=kind == "sensors")
@@ -121,14 +182,16 @@ def _worker(kind: str, cfg_path: str, route_id: str | None, chunks: int, chunk: 
         conn.send(None)
 
 
-def lockstep(kinds: list[str], cfg_path: Path, route_id: str | None, chunks: int, chunk: int) -> dict[str, list]:
+def lockstep(kinds: list[str], cfg_path: Path, route_id: str | None, chunks: int, chunk: int,
+             poses=None) -> dict[str, list]:
     """(wall, SUMO step) seconds per chunk of each configuration, run in lock step (see the
-    module docstring)."""
+    module docstring); the replayed stages follow ``poses``."""
     mp = multiprocessing.get_context("spawn")
     procs, conns = [], {}
     for kind in kinds:
         here, there = mp.Pipe()
-        proc = mp.Process(target=_worker, args=(kind, str(cfg_path), route_id, chunks, chunk, there), daemon=True)
+        proc = mp.Process(target=_worker, args=(kind, str(cfg_path), route_id, chunks, chunk, there, poses),
+                          daemon=True)
         proc.start()
         procs.append(proc)
         conns[kind] = here
@@ -157,11 +220,20 @@ def main(argv=None) -> None:
     p.add_argument("--chunk", type=int, default=200, help="ticks each configuration runs per turn")
     p.add_argument("--repeats", type=int, default=3, help="lock-step runs, each with fresh processes, pooled")
     p.add_argument("--sensors", action="store_true", help="also run with the BEV and the three cameras on")
+    p.add_argument("--stages", action="store_true", help="also run the replayed partial loops 'ego' and 'snapshot'")
     args = p.parse_args(argv)
     scenario = load_scenario(args.scenario)
     chunks = max(1, int(round(args.seconds / scenario.step_length_s / args.chunk)))
-    kinds = ["bare", "expert"] + (["sensors"] if args.sensors else [])
-    runs = [lockstep(kinds, args.scenario, args.route_id, chunks, args.chunk) for _ in range(args.repeats)]
+    stages = ["ego", "snapshot"] if args.stages else []
+    kinds = ["bare", *stages, "expert"] + (["sensors"] if args.sensors else [])
+    poses = None
+    if stages:  # the path the replayed stages follow: the expert's, in this process
+        recorder = Recorder()
+        drive(scenario, args.route_id, chunks * args.chunk + 1, recorder)
+        poses = recorder.poses
+        if len(poses) <= chunks * args.chunk:
+            raise RuntimeError("the route ended before the measurement would: use a longer route or fewer --seconds")
+    runs = [lockstep(kinds, args.scenario, args.route_id, chunks, args.chunk, poses) for _ in range(args.repeats)]
     seconds = {k: np.array([sum(w for w, _ in run[k]) for run in runs]) for k in kinds}  # wall, per repeat
     step_s = {k: sum(s for run in runs for _, s in run[k]) for k in kinds}
     steps = chunks * args.chunk
@@ -170,10 +242,11 @@ def main(argv=None) -> None:
         r = steps * args.repeats / seconds[kind].sum()
         print(f"{name:24s}: {r:8.0f} steps/s  ({r * scenario.step_length_s:5.1f}x real time)")
 
-    def ratio(name, num, den, target):
+    def ratio(name, num, den, target=None):
         per_run = seconds[den] / seconds[num]
+        goal = f"; target >= {target}" if target is not None else ""
         print(f"{name:24s}: {seconds[den].sum() / seconds[num].sum():8.2f}   "
-              f"(runs {per_run.min():.2f}-{per_run.max():.2f}; target >= {target})")
+              f"(runs {per_run.min():.2f}-{per_run.max():.2f}{goal})")
 
     print(f"scenario {scenario.name}, {args.repeats} runs of {steps} steps in chunks of {args.chunk}, in lock step")
     rate("bare libsumo", "bare")
@@ -184,6 +257,10 @@ def main(argv=None) -> None:
     slower = 100 * (step_ms / bare_ms - 1)
     print(f"{'  its SUMO step':24s}: {step_ms:8.3f} ms/tick  (bare {bare_ms:.3f} ms, {slower:+.0f} %)")
     print(f"{'  its own work':24s}: {1e3 * seconds['expert'].sum() / n - step_ms:8.3f} ms/tick")
+    for kind in stages:
+        ratio(f"{kind} stage / bare", kind, "bare")
+        stage_ms = 1e3 * step_s[kind] / n
+        print(f"{'  its SUMO step':24s}: {stage_ms:8.3f} ms/tick  ({100 * (stage_ms / bare_ms - 1):+.0f} %)")
     if args.sensors:
         rate("sumo-eval, + 4 sensors", "sensors")
         ratio("ratio sensors on / off", "sensors", "expert", 0.4)

@@ -39,39 +39,13 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import bench_evaluator  # noqa: E402
-from ctxdrive_sumo.agents.api import Agent  # noqa: E402
-from ctxdrive_sumo.control import Control  # noqa: E402
 from ctxdrive_sumo.hooks import Callback  # noqa: E402
-from ctxdrive_sumo.routes import plan_route  # noqa: E402
 from ctxdrive_sumo.scenario import load_scenario  # noqa: E402
-from ctxdrive_sumo.sim.dynamics import EgoDynamicsState, EgoVehicleSpec  # noqa: E402
+from ctxdrive_sumo.sim.dynamics import EgoVehicleSpec  # noqa: E402
 from ctxdrive_sumo.sim.session import SessionConfig, SumoSession  # noqa: E402
-from ctxdrive_sumo.world.map import load_world  # noqa: E402
 
 STAGES = ("bare", "ego", "snapshot", "loop", "expert")
 SHORT = 60
-
-
-class _Record(Callback):
-    def __init__(self):
-        self.poses, self.controls = [], []
-
-    def on_step(self, step) -> None:
-        e = step.snapshot.ego
-        self.poses.append((float(e.xy[0]), float(e.xy[1]), e.yaw))
-        self.controls.append(step.control)
-
-
-class _Replay(Agent):
-    """Returns the recorded controls in order (the expert's cost without the expert)."""
-
-    privileged = True
-
-    def __init__(self, controls):
-        self._controls = iter(controls)
-
-    def run_step(self, obs) -> Control:
-        return next(self._controls)
 
 
 def run_stage(cfg: Path, stage: str, ticks: int, record: Path) -> None:
@@ -79,23 +53,14 @@ def run_stage(cfg: Path, stage: str, ticks: int, record: Path) -> None:
     scenario = load_scenario(cfg)
     rec = pickle.loads(record.read_bytes())
     if stage in ("loop", "expert"):
-        agent = _Replay(rec["controls"]) if stage == "loop" else None
+        agent = bench_evaluator.ReplayAgent(rec["controls"]) if stage == "loop" else None
         bench_evaluator.drive(scenario, None, ticks, Callback(), agent=agent)
-        return
-    with SumoSession(scenario, SessionConfig(seed=scenario.seed), EgoVehicleSpec()) as session:
-        if stage == "bare":
+    elif stage == "bare":
+        with SumoSession(scenario, SessionConfig(seed=scenario.seed), EgoVehicleSpec()) as session:
             session.run_bare(bench_evaluator.SETUP_STEPS + ticks)
-            return
-        world = load_world(scenario.net_path, scenario.additional_files)
-        session.step()  # as the runner starts a route
-        session.spawn_ego(plan_route(world, scenario.read_routes()[0]))
-        session.step()
-        for tick, (x, y, yaw) in enumerate(rec["poses"][1:ticks + 1], start=1):
-            pose = EgoDynamicsState(x=x, y=y, yaw=yaw)
-            session.apply_ego(pose)
-            session.step()
-            if stage == "snapshot":
-                session.snapshot(tick, pose, Control())
+    else:
+        for _ in bench_evaluator.replay_ego(scenario, None, rec["poses"][:ticks + 1], snapshot=stage == "snapshot"):
+            pass  # the set-up, then the ticks
 
 
 def read_counts(path: Path) -> dict[str, float]:
@@ -130,7 +95,7 @@ def main(argv=None) -> None:
         return
     with tempfile.TemporaryDirectory() as tmp:
         record = Path(tmp) / "record.pkl"
-        rec = _Record()
+        rec = bench_evaluator.Recorder()
         bench_evaluator.drive(load_scenario(args.scenario), None, SHORT + args.ticks + 1, rec)
         record.write_bytes(pickle.dumps({"poses": rec.poses, "controls": rec.controls}))
 
