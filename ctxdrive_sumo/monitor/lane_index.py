@@ -100,18 +100,23 @@ class LaneIndex:
             dist = np.hypot(*(centres - (self.a[s] + t[:, None] * ab)).T)
             for i, j in zip(ix[dist <= grow], iy[dist <= grow]):
                 cells.setdefault((int(i), int(j)), []).append(s)
-        self._cells = {k: self._cell_arrays(np.asarray(v, dtype=np.int64)) for k, v in cells.items()}
+        self._cells = {k: self._cell_rows(np.asarray(v, dtype=np.int64)) for k, v in cells.items()}
+        self._ox, self._oy = (float(v) for v in self.origin)
 
-    def _cell_arrays(self, seg: np.ndarray) -> tuple:
-        """Per-cell contiguous copies, so a query does no fancy indexing:
-        (ids, ax, ay, abx, aby, 1/|ab|^2, za, dz, z min, z max)."""
+    def _cell_rows(self, seg: np.ndarray) -> tuple[list[tuple], float, float]:
+        """One cell: per segment a row of plain Python values (ax, ay, abx, aby, 1/|ab|^2, za, dz,
+        lane id, lane width, segment yaw, internal), and the cell's lowest and highest elevation.
+        A query loops over its cell's few dozen rows, where numpy's per-call cost would dominate."""
         ab = self.b[seg] - self.a[seg]
         len2 = np.einsum("sd,sd->s", ab, ab)
         inv = np.where(len2 > 0, 1.0 / np.where(len2 > 0, len2, 1.0), 0.0)
         za, dz = self.za[seg], self.zb[seg] - self.za[seg]
+        lane = self.lane_of[seg]
         zs = np.concatenate([self.za[seg], self.zb[seg]])
-        return (seg, self.a[seg, 0].copy(), self.a[seg, 1].copy(), ab[:, 0].copy(), ab[:, 1].copy(), inv,
-                za.copy(), dz, float(zs.min()), float(zs.max()))
+        rows = list(zip(self.a[seg, 0].tolist(), self.a[seg, 1].tolist(), ab[:, 0].tolist(), ab[:, 1].tolist(),
+                        inv.tolist(), za.tolist(), dz.tolist(), [self.lane_ids[i] for i in lane.tolist()],
+                        self.lane_width[lane].tolist(), self.seg_yaw[seg].tolist(), self.lane_internal[lane].tolist()))
+        return rows, float(zs.min()), float(zs.max())
 
     def nearest(self, xy, z: float | None = None, max_dz_m: float = 3.0) -> LaneHit | None:
         """Nearest drivable lane to ``xy`` (2,), world frame; None when no lane is within reach.
@@ -120,25 +125,26 @@ class LaneIndex:
         than ``max_dz_m`` are skipped (a street under a bridge).
         """
         px, py = float(xy[0]), float(xy[1])
-        cell = self._cells.get((math.floor((px - self.origin[0]) / self.cell_m),
-                                math.floor((py - self.origin[1]) / self.cell_m)))
+        cell = self._cells.get((math.floor((px - self._ox) / self.cell_m), math.floor((py - self._oy) / self.cell_m)))
         if cell is None:
             return None
-        seg, ax, ay, abx, aby, inv, za, dz, zmin, zmax = cell
-        t = ((px - ax) * abx + (py - ay) * aby) * inv
-        np.clip(t, 0.0, 1.0, out=t)
-        fx, fy = ax + t * abx - px, ay + t * aby - py
-        d2 = fx * fx + fy * fy
-        if z is not None and not (zmax - max_dz_m <= z <= zmin + max_dz_m):  # some segment may be too far in z
-            d2[np.abs(za + t * dz - z) > max_dz_m] = np.inf
-        j = int(np.argmin(d2))
-        dist = math.sqrt(d2[j])
-        if not dist <= self.reach_m:
+        rows, zmin, zmax = cell
+        check_z = z is not None and not (zmax - max_dz_m <= z <= zmin + max_dz_m)  # some segment may be too far in z
+        best_d2, best = math.inf, None
+        for row in rows:  # the first nearest wins ties
+            ax, ay, abx, aby, inv, za, dz = row[:7]
+            t = ((px - ax) * abx + (py - ay) * aby) * inv
+            t = 0.0 if t < 0.0 else (1.0 if t > 1.0 else t)
+            if check_z and abs(za + t * dz - z) > max_dz_m:
+                continue
+            fx, fy = ax + t * abx - px, ay + t * aby - py
+            d2 = fx * fx + fy * fy
+            if d2 < best_d2:
+                best_d2, best = d2, row
+        dist = math.sqrt(best_d2)
+        if best is None or not dist <= self.reach_m:
             return None
-        s = int(seg[j])
-        li = int(self.lane_of[s])
-        return LaneHit(self.lane_ids[li], dist, float(self.lane_width[li]), float(self.seg_yaw[s]),
-                       bool(self.lane_internal[li]))
+        return LaneHit(best[7], dist, best[8], best[9], best[10])
 
 
 class BoxGrid:
