@@ -100,13 +100,16 @@ class LaneIndex:
             dist = np.hypot(*(centres - (self.a[s] + t[:, None] * ab)).T)
             for i, j in zip(ix[dist <= grow], iy[dist <= grow]):
                 cells.setdefault((int(i), int(j)), []).append(s)
-        self._cells = {k: self._cell_rows(np.asarray(v, dtype=np.int64)) for k, v in cells.items()}
+        self._cells = {k: np.asarray(v, dtype=np.int64) for k, v in cells.items()}  # segment ids
+        self._rows: dict[tuple[int, int], tuple[list[tuple], float, float]] = {}  # cells queried so far
         self._ox, self._oy = (float(v) for v in self.origin)
 
     def _cell_rows(self, seg: np.ndarray) -> tuple[list[tuple], float, float]:
         """One cell: per segment a row of plain Python values (ax, ay, abx, aby, 1/|ab|^2, za, dz,
         lane id, lane width, segment yaw, internal), and the cell's lowest and highest elevation.
-        A query loops over its cell's few dozen rows, where numpy's per-call cost would dominate."""
+        A query loops over its cell's few dozen rows, where numpy's per-call cost would dominate;
+        rows are built for the cells a route queries, on first use (all of them would take
+        twice the index's memory)."""
         ab = self.b[seg] - self.a[seg]
         len2 = np.einsum("sd,sd->s", ab, ab)
         inv = np.where(len2 > 0, 1.0 / np.where(len2 > 0, len2, 1.0), 0.0)
@@ -125,9 +128,13 @@ class LaneIndex:
         than ``max_dz_m`` are skipped (a street under a bridge).
         """
         px, py = float(xy[0]), float(xy[1])
-        cell = self._cells.get((math.floor((px - self._ox) / self.cell_m), math.floor((py - self._oy) / self.cell_m)))
+        key = (math.floor((px - self._ox) / self.cell_m), math.floor((py - self._oy) / self.cell_m))
+        cell = self._rows.get(key)
         if cell is None:
-            return None
+            seg = self._cells.get(key)
+            if seg is None:
+                return None
+            cell = self._rows[key] = self._cell_rows(seg)
         rows, zmin, zmax = cell
         check_z = z is not None and not (zmax - max_dz_m <= z <= zmin + max_dz_m)  # some segment may be too far in z
         best_d2, best = math.inf, None
