@@ -17,7 +17,6 @@ import time
 from dataclasses import dataclass, field
 from typing import Callable, Sequence
 
-import numpy as np
 
 from ctxdrive_sumo.agents.api import AgentRoute, Observation, yaw_to_compass
 from ctxdrive_sumo.contact import ContactModel
@@ -71,12 +70,12 @@ def build_observation(snap: WorldSnapshot, planner: TargetPointPlanner, world: W
     x, y = ego.x, ego.y
     target, command = planner.update((x, y))
     c, s = math.cos(ego.yaw), math.sin(ego.yaw)
-    tx, ty, _ = target.tolist()
-    dx, dy = tx - x, ty - y
+    dx, dy = target[0] - x, target[1] - y
+    # plain tuples: the Observation makes its arrays when an agent reads them
     return Observation(
         tick=snap.tick, time_s=snap.time_s, speed_mps=ego.speed_mps,
-        gps=np.array(world_point_to_gps(world, x, y, ego.z)), compass_rad=yaw_to_compass(ego.yaw),
-        target_point=np.array((dx * c + dy * s, -dx * s + dy * c)),  # frames.world_to_ego, for one point
+        gps=world_point_to_gps(world, x, y, ego.z), compass_rad=yaw_to_compass(ego.yaw),
+        target_point=(dx * c + dy * s, -dx * s + dy * c),  # frames.world_to_ego, for one point
         target_point_world=target, command=command, sensors=sensors, privileged=snap if privileged else None)
 
 

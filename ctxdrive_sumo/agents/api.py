@@ -49,6 +49,30 @@ class AgentRoute:
     world: "WorldMap | None" = None
 
 
+class _Vector:
+    """A dataclass field for a small float vector: it keeps what ``__init__`` is given (a tuple
+    of floats or an array) and reads as a float64 array, made on the first read.
+
+    The runner fills these fields with tuples: a privileged agent that never reads them then
+    costs no numpy call.  In the closed loop two small ``np.array`` calls a tick cost 3 % of
+    the L2 misses of SUMO's step (numpy's long code paths evict SUMO from the cache).
+    """
+
+    def __set_name__(self, owner, name: str) -> None:
+        self._key = "_" + name
+
+    def __get__(self, obj, objtype=None) -> np.ndarray:
+        if obj is None:
+            raise AttributeError(self._key[1:])  # no default: the field is required
+        value = obj.__dict__[self._key]
+        if type(value) is not np.ndarray:
+            value = obj.__dict__[self._key] = np.array(value, dtype=np.float64)
+        return value
+
+    def __set__(self, obj, value) -> None:
+        obj.__dict__[self._key] = value
+
+
 @dataclass(frozen=True, eq=False)
 class Observation:
     """What an agent sees at one tick.
@@ -68,10 +92,10 @@ class Observation:
     tick: int
     time_s: float
     speed_mps: float
-    gps: np.ndarray
+    gps: np.ndarray = _Vector()
     compass_rad: float
-    target_point: np.ndarray
-    target_point_world: np.ndarray
+    target_point: np.ndarray = _Vector()
+    target_point_world: np.ndarray = _Vector()
     command: int
     sensors: Mapping[str, np.ndarray] = field(default_factory=dict)
     privileged: "WorldSnapshot | None" = None

@@ -28,24 +28,23 @@ class TargetPlannerConfig:
 
 
 class TargetPointPlanner:
-    """Stateful per route; ``update(ego_xy)`` returns (target_xyz (3,), command int)."""
+    """Stateful per route; ``update(ego_xy)`` returns (target (x, y, z) floats, command int)."""
 
     def __init__(self, sparse: SparsePlan, config: TargetPlannerConfig = TargetPlannerConfig()):
-        self._xyz = np.array(sparse.xyz, dtype=np.float64)
-        self._xyz.setflags(write=False)  # rows are handed to the agent as they are
-        self._rows = list(self._xyz)  # the same rows, taken once: indexing the array every tick costs more
+        xyz = np.asarray(sparse.xyz, dtype=np.float64)
+        # plain floats: the loop below runs every tick, where numpy calls cost more than the arithmetic
+        self._rows = [tuple(p) for p in xyz.tolist()]
         self._options = [int(o) for o in sparse.options]
-        self._x, self._y = self._xyz[:, 0].tolist(), self._xyz[:, 1].tolist()
-        # length of the step into each point (plain floats: the loop below runs every tick)
-        self._step_m = [0.0] + np.hypot(np.diff(self._xyz[:, 0]), np.diff(self._xyz[:, 1])).tolist()
+        self._x, self._y = xyz[:, 0].tolist(), xyz[:, 1].tolist()
+        self._step_m = [0.0] + np.hypot(np.diff(xyz[:, 0]), np.diff(xyz[:, 1])).tolist()  # into each point
         self._first = 0  # index of the first remaining point
         self._config = config
 
     @property
     def remaining(self) -> int:
-        return len(self._xyz) - self._first
+        return len(self._rows) - self._first
 
-    def update(self, ego_xy) -> tuple[np.ndarray, int]:
+    def update(self, ego_xy) -> tuple[tuple[float, float, float], int]:
         if self.remaining == 1:
             return self._rows[self._first], self._options[self._first]
         ex, ey = float(ego_xy[0]), float(ego_xy[1])

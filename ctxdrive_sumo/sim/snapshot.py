@@ -35,6 +35,11 @@ def frozen_array(a, dtype) -> np.ndarray:
     return arr
 
 
+def _columns(rows) -> tuple[tuple, ...]:
+    """The 14 columns of the actors' rows (see :class:`Actors`)."""
+    return tuple(zip(*rows)) if rows else ((),) * 14
+
+
 class Actors:
     """N actors other than the ego, struct of arrays (row i is actor ``ids[i]``); immutable.
 
@@ -67,11 +72,12 @@ class Actors:
         put = object.__setattr__
         put(self, "_rows", rows)
         put(self, "_arrays", None)
-        put(self, "ids", tuple(r[0] for r in rows))
-        put(self, "type_ids", tuple(r[1] for r in rows))
-        put(self, "lane_ids", tuple(r[11] for r in rows))
-        put(self, "boxes", [(r[3], r[4], r[6], r[8], r[9], r[5], r[10], 0.5 * math.hypot(r[8], r[9]), r[7], r[2])
-                            for r in rows])
+        ids, type_ids, kind, x, y, z, yaw, speed, length, width, height, lane_ids, _, _ = _columns(rows)
+        radius = [0.5 * math.hypot(a, b) for a, b in zip(length, width)]
+        put(self, "ids", ids)
+        put(self, "type_ids", type_ids)
+        put(self, "lane_ids", lane_ids)
+        put(self, "boxes", list(zip(x, y, yaw, length, width, z, height, radius, speed, kind)))
 
     @classmethod
     def from_rows(cls, rows) -> "Actors":
@@ -98,8 +104,7 @@ class Actors:
 
     def _column(self, name: str) -> np.ndarray:
         if self._arrays is None:
-            columns = list(zip(*self._rows)) if self._rows else [()] * 14
-            _, _, kind, x, y, z, yaw, speed, length, width, height, _, lane_pos, signals = columns
+            _, _, kind, x, y, z, yaw, speed, length, width, height, _, lane_pos, signals = _columns(self._rows)
             f = frozen_array([*x, *y, *z, *yaw, *speed, *length, *width, *height, *lane_pos], np.float64).reshape(9, -1)
             object.__setattr__(self, "_arrays", {
                 "kind": frozen_array(kind, np.int8), "xy": f[:2].T, "z": f[2], "yaw": f[3], "speed": f[4],
