@@ -176,6 +176,17 @@ def test_lane_index_agrees_with_the_world_maps_shapely_lookup(cross):
     assert found > 50
 
 
+def test_lane_index_prepared_cells_answer_as_lazy_ones(cross):
+    """Cells built ahead with prepare() give the same hits as cells built on first query."""
+    from ctxdrive_sumo.monitor.lane_index import LaneIndex
+    lazy, prepared = LaneIndex(cross), LaneIndex(cross)
+    rng = np.random.default_rng(3)
+    points = rng.uniform(-60, 60, size=(300, 2))
+    prepared.prepare(points[::3].tolist())
+    for xy in points:
+        assert prepared.nearest(xy, z=0.0) == lazy.nearest(xy, z=0.0)
+
+
 def test_box_grid_finds_every_box_within_its_margin():
     from ctxdrive_sumo.monitor.lane_index import BoxGrid
     rng = np.random.default_rng(4)

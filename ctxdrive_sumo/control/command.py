@@ -33,7 +33,10 @@ class Control:
     @classmethod
     def clipped(cls, steer: float, throttle: float, brake: float, reverse: bool = False) -> "Control":
         """Build a Control, clipping each value into its range (NaN becomes 0)."""
-        def clip(v, lo):
-            v = float(v)
-            return 0.0 if math.isnan(v) else min(1.0, max(lo, v))
-        return cls(clip(steer, -1.0), clip(throttle, 0.0), clip(brake, 0.0), bool(reverse))
+        return cls(_clip(steer, -1.0), _clip(throttle, 0.0), _clip(brake, 0.0), bool(reverse))
+
+
+def _clip(value, lo: float) -> float:
+    """``value`` as a float in [lo, 1]; NaN becomes 0."""
+    value = float(value)
+    return 0.0 if math.isnan(value) else min(1.0, max(lo, value))

@@ -104,6 +104,26 @@ class LaneIndex:
         self._rows: dict[tuple[int, int], tuple[list[tuple], float, float]] = {}  # cells queried so far
         self._ox, self._oy = (float(v) for v in self.origin)
 
+    def _key(self, x: float, y: float) -> tuple[int, int]:
+        return math.floor((x - self._ox) / self.cell_m), math.floor((y - self._oy) / self.cell_m)
+
+    def _make_rows(self, key: tuple[int, int]) -> tuple[list[tuple], float, float] | None:
+        """The rows of cell ``key`` (None for a cell without segments), memoised."""
+        seg = self._cells.get(key)
+        if seg is None:
+            return None
+        rows = self._rows[key] = self._cell_rows(seg)
+        return rows
+
+    def prepare(self, points, margin_m: float = 3.0) -> None:
+        """Build now the rows of the cells within ``margin_m`` of ``points`` ((x, y) pairs), which
+        queries would otherwise build on first use, inside the closed loop."""
+        for x, y in points:
+            for dx, dy in ((-margin_m, -margin_m), (-margin_m, margin_m), (margin_m, -margin_m), (margin_m, margin_m)):
+                key = self._key(x + dx, y + dy)
+                if key not in self._rows:
+                    self._make_rows(key)
+
     def _cell_rows(self, seg: np.ndarray) -> tuple[list[tuple], float, float]:
         """One cell: per segment a row of plain Python values (ax, ay, abx, aby, 1/|ab|^2, za, dz,
         lane id, lane width, segment yaw, internal), and the cell's lowest and highest elevation.
@@ -128,13 +148,10 @@ class LaneIndex:
         than ``max_dz_m`` are skipped (a street under a bridge).
         """
         px, py = float(xy[0]), float(xy[1])
-        key = (math.floor((px - self._ox) / self.cell_m), math.floor((py - self._oy) / self.cell_m))
-        cell = self._rows.get(key)
+        key = self._key(px, py)
+        cell = self._rows.get(key) or self._make_rows(key)
         if cell is None:
-            seg = self._cells.get(key)
-            if seg is None:
-                return None
-            cell = self._rows[key] = self._cell_rows(seg)
+            return None
         rows, zmin, zmax = cell
         check_z = z is not None and not (zmax - max_dz_m <= z <= zmin + max_dz_m)  # some segment may be too far in z
         best_d2, best = math.inf, None

@@ -102,6 +102,8 @@ class OutsideRouteLanes(Criterion):
         self.off_road = False
         self.wrong_lane = False
         self._lanes = ctx.lanes
+        # inside junctions the fast path gives way to the lane index: its cells there are made now
+        self._lanes.prepare(p for p, internal in zip(ctx.points, ctx.route_lane_internal) if internal)
 
     def update(self, snap: WorldSnapshot) -> list[Event]:
         cfg, ego = self.ctx.config, snap.ego
