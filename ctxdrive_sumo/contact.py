@@ -55,8 +55,9 @@ class ContactModel:
         hits = {("layout", i): tuple(self._centres[i]) for i in self._obstacles.contacts(ego)}
         actors = snap.actors
         for i in actor_contacts(ego, actors):
-            if actors.kind[i] != ActorKind.PEDESTRIAN:
-                hits[("actor", actors.ids[i])] = (float(actors.xy[i, 0]), float(actors.xy[i, 1]))
+            x, y, *_, kind = actors.boxes[i]
+            if kind != ActorKind.PEDESTRIAN:
+                hits[("actor", actors.ids[i])] = (x, y)
         return hits
 
     def resolve(self, snap: WorldSnapshot, proposed: EgoDynamicsState) -> EgoDynamicsState:

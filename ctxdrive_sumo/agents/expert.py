@@ -268,7 +268,7 @@ class ExpertAgent(Agent):
             for i in lanes.get(foe.from_lane, ()):
                 if actors.boxes[i][9] == _PEDESTRIAN:  # a pedestrian on a shared lane is no junction foe
                     continue
-                dist, speed = length - float(actors.lane_pos[i]), actors.boxes[i][8]
+                dist, speed = length - actors.lane_positions[i], actors.boxes[i][8]
                 if speed < 0.5 and dist > 3.0:
                     continue  # waiting at its line (light, sign, or for us)
                 if dist / max(speed, 0.5) < t_clear + cfg.yield_window_s:
@@ -297,8 +297,8 @@ class ExpertAgent(Agent):
         v_change = min(v, float(np.min(self._v_limit[i0:max(i1, i0 + 1)])))  # it may slow down while changing
         for i in idx:
             sa, _, _ = poly.project(*actors.boxes[i][:2])
-            half = 0.5 * (ego.length + actors.length[i]) + cfg.gap_m
-            ahead, v_a = sa - s_ego, float(actors.speed[i])
+            half = 0.5 * (ego.length + actors.boxes[i][3]) + cfg.gap_m
+            ahead, v_a = sa - s_ego, actors.boxes[i][8]
             beside = -half < ahead < half + max(0.0, v - v_a) * cfg.lane_change_gap_s
             closing = ahead <= -half and (v_a - v_change) * cfg.lane_change_gap_s > -ahead - half
             if beside or closing:

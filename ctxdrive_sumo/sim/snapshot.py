@@ -58,13 +58,14 @@ class Actors:
         boxes: per actor (x, y, yaw, length, width, z, height, half diagonal, speed, kind) as
             Python numbers, for the per-tick kernels (the expert, collision, contact), which
             loop over a handful of actors where numpy's per-call overhead would dominate.
+        lane_positions: ``lane_pos`` as a tuple of Python floats, for the same kernels.
 
     Made from rows (:meth:`from_rows`) every tick, so what it costs is the number of numpy
     calls, not N: the read-only arrays are built on first use, all at once from one (9, N)
     float block, and a tick that renders no sensor usually needs none of them.
     """
 
-    __slots__ = ("ids", "type_ids", "lane_ids", "boxes", "_rows", "_arrays")
+    __slots__ = ("ids", "type_ids", "lane_ids", "lane_positions", "boxes", "_rows", "_arrays")
 
     def __init__(self, rows: tuple[tuple, ...] = ()):
         """``rows``: per actor (id, type_id, kind, x, y, z, yaw, speed, length, width, height, lane_id,
@@ -72,11 +73,12 @@ class Actors:
         put = object.__setattr__
         put(self, "_rows", rows)
         put(self, "_arrays", None)
-        ids, type_ids, kind, x, y, z, yaw, speed, length, width, height, lane_ids, _, _ = _columns(rows)
+        ids, type_ids, kind, x, y, z, yaw, speed, length, width, height, lane_ids, lane_pos, _ = _columns(rows)
         radius = [0.5 * math.hypot(a, b) for a, b in zip(length, width)]
         put(self, "ids", ids)
         put(self, "type_ids", type_ids)
         put(self, "lane_ids", lane_ids)
+        put(self, "lane_positions", lane_pos)
         put(self, "boxes", list(zip(x, y, yaw, length, width, z, height, radius, speed, kind)))
 
     @classmethod

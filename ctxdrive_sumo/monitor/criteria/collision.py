@@ -128,7 +128,7 @@ class Collision(Criterion):
         ego, actors = snap.ego, snap.actors
         found = []
         for i in actor_contacts(ego, actors):
-            kind = ActorKind(int(actors.kind[i]))
+            kind = ActorKind(actors.boxes[i][9])
             etype = EventType.COLLISION_PEDESTRIAN if kind == ActorKind.PEDESTRIAN else EventType.COLLISION_VEHICLE
             found.append((etype, actors.ids[i], actors.type_ids[i], False))
         found.sort(key=lambda c: c[0] != EventType.COLLISION_PEDESTRIAN)  # stable: nearest first within a kind
