@@ -17,7 +17,6 @@ import time
 from dataclasses import dataclass, field
 from typing import Callable, Sequence
 
-
 from ctxdrive_sumo.agents.api import AgentRoute, Observation, yaw_to_compass
 from ctxdrive_sumo.contact import ContactModel
 from ctxdrive_sumo.control import Control

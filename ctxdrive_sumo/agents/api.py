@@ -54,7 +54,7 @@ class _Vector:
     of floats or an array) and reads as a float64 array, made on the first read.
 
     The runner fills these fields with tuples: a privileged agent that never reads them then
-    costs no numpy call.  In the closed loop two small ``np.array`` calls a tick cost 3 % of
+    costs no numpy call.  In the closed loop two small ``np.array`` calls a tick cost 2 % of
     the L2 misses of SUMO's step (numpy's long code paths evict SUMO from the cache).
     """
 
@@ -87,6 +87,9 @@ class Observation:
         command: int RoadOption of the target point (1 left, 2 right, 3 straight, 4 follow, 5/6 lane change).
         sensors: sensor name -> array, for the names the agent declared.
         privileged: the world snapshot, only for agents with ``privileged = True``.
+
+    The vector fields (gps, target_point, target_point_world) take tuples or arrays and
+    read as float64 arrays, made on first read.
     """
 
     tick: int

@@ -2,9 +2,9 @@
 
 Built once per route from :class:`~ctxdrive_sumo.world.map.WorldMap` lanes
 (``drivable``: allows the ego's class; normal and junction-internal lanes).
-A query costs one dict lookup and one vectorised point-segment distance over
-the few segments registered in the ego's cell, instead of a shapely STRtree
-query (which builds Python objects per call).  World frame, metres.
+A query costs one dict lookup and a loop in plain floats over the few segments
+registered in the point's cell, instead of a shapely STRtree query (which builds
+Python objects per call).  World frame, metres.
 """
 
 from __future__ import annotations
