@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import dataclasses
 import textwrap
 
+import numpy as np
 import pytest
 
 from ctxdrive_sumo.agents.expert import ExpertAgent
@@ -68,3 +70,14 @@ def test_bad_agents_get_one_line_errors(plugin, spec, message):
     with pytest.raises(AgentError) as err:
         create_agent(spec.format(plugin=plugin))
     assert message in str(err.value) and "\n" not in str(err.value)
+
+
+def test_observation_vectors_read_as_float_arrays():
+    """The runner hands the vector fields over as tuples; agents read float64 arrays, made once."""
+    from ctxdrive_sumo.agents.api import Observation
+    obs = Observation(3, 0.15, 1.0, (42.0, 2.0, 0.5), 0.0, (5, -1), (10.0, 20.0, 0.0), 4)
+    assert obs.gps.dtype == np.float64 and obs.gps.tolist() == [42.0, 2.0, 0.5]
+    assert obs.target_point.tolist() == [5.0, -1.0] and obs.target_point is obs.target_point
+    assert np.array_equal(dataclasses.replace(obs, command=3).target_point_world, [10.0, 20.0, 0.0])
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        obs.gps = np.zeros(3)
