@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-
 from ctxdrive_sumo.sim.snapshot import ActorKind, Actors, EgoState, WorldSnapshot
 
 CAR_SIZE = (4.6, 1.9, 1.5)

@@ -128,8 +128,8 @@ class LaneIndex:
         """One cell: per segment a row of plain Python values (ax, ay, abx, aby, 1/|ab|^2, za, dz,
         lane id, lane width, segment yaw, internal), and the cell's lowest and highest elevation.
         A query loops over its cell's few dozen rows, where numpy's per-call cost would dominate;
-        rows are built for the cells a route queries, on first use (all of them would take
-        twice the index's memory)."""
+        rows are built only for the cells a route needs, by :meth:`prepare` or on first query
+        (all of them would take twice the index's memory)."""
         ab = self.b[seg] - self.a[seg]
         len2 = np.einsum("sd,sd->s", ab, ab)
         inv = np.where(len2 > 0, 1.0 / np.where(len2 > 0, len2, 1.0), 0.0)
