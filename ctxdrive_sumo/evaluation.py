@@ -17,6 +17,7 @@ from ctxdrive_sumo.monitor import Monitor, protocol_config
 from ctxdrive_sumo.routes import RoutePlan
 from ctxdrive_sumo.runner import EpisodeConfig, RouteOutcome, run_routes
 from ctxdrive_sumo.scenario import Scenario
+from ctxdrive_sumo.sim.worker import WorkerUnavailable, resolve_process
 from ctxdrive_sumo.world.map import WorldMap
 
 
@@ -33,6 +34,13 @@ def evaluate(opts, scenario: Scenario, world: WorldMap, plans: Sequence[RoutePla
     from ctxdrive_sumo.cli.progress import ProgressCallback, results_table
     from ctxdrive_sumo.report import RESULTS_JSON, ReportWriter, load_resume
 
+    try:
+        process, why = resolve_process(opts.sumo_process, opts.gui)
+    except WorkerUnavailable as exc:
+        raise UserError(f"--sumo-process worker: the SUMO worker cannot run here: {exc}") from None
+    if why and not opts.quiet:
+        print(f"sumo-eval: SUMO runs in this process, slower ({why}); see the README, "
+              f"'SUMO in a worker process'", file=sys.stderr)
     protocol = protocol_config(opts.protocol)
     seed = opts.seed if opts.seed is not None else scenario.seed
     run = RunInfo(scenario=scenario.name, scenario_path=scenario.cfg_path, out_dir=Path(out_dir),
@@ -69,7 +77,7 @@ def evaluate(opts, scenario: Scenario, world: WorldMap, plans: Sequence[RoutePla
     new = run_routes(run, scenario, world, plans, agent,
                      make_monitor=lambda w, plan: Monitor(w, plan, protocol, scenario.step_length_s),
                      make_sensors=make_sensors, callbacks=callbacks,
-                     config=EpisodeConfig(gui=opts.gui), done=done, finalize=finalize)
+                     config=EpisodeConfig(gui=opts.gui, sumo_process=process), done=done, finalize=finalize)
     records = sorted([*previous, *new], key=lambda r: r.index)
     if not opts.quiet:
         print(results_table(records))

@@ -6,8 +6,9 @@ One tick (DESIGN.md):
 3. ``agent.run_step(obs) -> Control``;
 4. integrate the ego dynamics (stopped rigidly by solid contacts, see ``contact.py``) and
    ``moveToXY`` the ego;
-5. the monitor judges the snapshot of tick t;
-6. ``simulationStep``.
+5. start ``simulationStep``; while SUMO steps (in its worker process, ``sim/worker.py``) the
+   monitor judges the snapshot of tick t and the callbacks run, as they read only that;
+6. wait for the step, whose results make the snapshot of tick t + 1.
 """
 
 from __future__ import annotations
@@ -42,6 +43,7 @@ class EpisodeConfig:
     ego: EgoVehicleSpec = field(default_factory=EgoVehicleSpec)
     target_planner: TargetPlannerConfig = field(default_factory=TargetPlannerConfig)
     gui: bool = False
+    sumo_process: str = "auto"  # SessionConfig.sumo_process
     context_radius_m: float = 60.0
     max_ticks: int | None = None  # stop a route after this many ticks (benchmarks, smoke runs)
 
@@ -129,15 +131,18 @@ def _drive(session: SumoSession, route: RouteStart, agent, monitor, sensor_suite
             progress.agent_s += time.perf_counter() - t0
         if not isinstance(control, Control):
             raise _AgentCrashed(f"run_step returned {type(control).__name__}, not Control")
+        more = tick < max_ticks
+        if more:  # SUMO steps (in its worker) while the monitor judges this tick: it reads only `snap`
+            ego = contact.resolve(snap, step_bicycle(ego, control, config.ego, dt))
+            session.apply_ego(ego)
+            session.start_step()
         verdict = monitor.update(snap)
         if callbacks:
             _call(callbacks, "on_step", StepInfo(route, snap, obs, control, verdict.events,
                                                  verdict.route_completion_pct, time.perf_counter() - wall0))
-        if verdict.done or tick >= max_ticks:
-            return
-        ego = contact.resolve(snap, step_bicycle(ego, control, config.ego, dt))
-        session.apply_ego(ego)
-        session.step()
+        if verdict.done or not more:
+            return  # a step still in flight is dropped with the session
+        session.finish_step()
         tick = progress.tick = tick + 1
 
 
@@ -149,7 +154,7 @@ def run_episode(scenario: Scenario, world: WorldMap, route: RouteStart, agent, m
     failure as "Failed - Simulation crashed"; either way the route is scored as reached.
     KeyboardInterrupt propagates (the route is then not recorded, so ``--resume`` runs it again).
     """
-    session = SumoSession(scenario, SessionConfig(seed=seed, gui=config.gui,
+    session = SumoSession(scenario, SessionConfig(seed=seed, gui=config.gui, sumo_process=config.sumo_process,
                                                   context_radius_m=config.context_radius_m), config.ego)
     progress = _Progress()
     status, error = None, ""

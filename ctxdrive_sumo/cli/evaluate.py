@@ -40,6 +40,7 @@ class EvalOptions:
     check: bool
     video: bool
     quiet: bool
+    sumo_process: str = "auto"
 
     def __post_init__(self):
         if self.repetitions < 1:
@@ -64,6 +65,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="scoring protocol (longest6: stop-sign penalty 1.0)")
     p.add_argument("--resume", action="store_true", help="continue the run in --out; finished routes are kept")
     p.add_argument("--gui", action="store_true", help="watch the run in sumo-gui (needs the gui extra)")
+    p.add_argument("--sumo-process", default="auto", choices=("auto", "worker", "in-process"),
+                   help="where SUMO runs: a C++ worker process on a second core (faster), this process, "
+                        "or auto: the worker where it can run (default)")
     p.add_argument("--check", action="store_true", help="plan and describe the routes without driving them")
     p.add_argument("--video", action="store_true", help="write an MP4 per route (BEV + cameras) into the run folder")
     p.add_argument("-q", "--quiet", action="store_true", help="no progress bars, no table")
@@ -79,7 +83,7 @@ def parse_options(argv: list[str] | None) -> EvalOptions:
         raise UserError(f"--route-ids: {exc}") from None
     return EvalOptions(scenario=a.scenario, routes=a.routes, route_ids=ids, repetitions=a.repetitions, seed=a.seed,
                        out=a.out, agent=a.agent, agent_config=a.agent_config, protocol=a.protocol, resume=a.resume,
-                       gui=a.gui, check=a.check, video=a.video, quiet=a.quiet)
+                       gui=a.gui, check=a.check, video=a.video, quiet=a.quiet, sumo_process=a.sumo_process)
 
 
 def select_routes(specs, route_ids, source: Path):

@@ -25,6 +25,7 @@ from ctxdrive_sumo.routes.plan import RoutePlan
 from ctxdrive_sumo.scenario import Scenario
 from ctxdrive_sumo.sim.dynamics import EgoDynamicsState, EgoVehicleSpec
 from ctxdrive_sumo.sim.snapshot import Actors, ActorKind, EgoState, WorldSnapshot
+from ctxdrive_sumo.sim.worker import SumoWorker, WorkerUnavailable, resolve_process, worker_executable
 
 EGO_ID = "ego"
 EGO_TYPE = "ctxdrive_ego"
@@ -55,6 +56,9 @@ class SessionConfig:
         light_radius_m: traffic lights with a stop line within this distance of the ego are in the
             snapshot (a few more may be); at least the cameras' far plane (100 m), which lights lamps.
         clear_start_m: background vehicles closer than this to the ego's start are removed.
+        sumo_process: where SUMO runs: 'worker' (a C++ worker process, :mod:`~ctxdrive_sumo.sim.worker`),
+            'in-process' (libsumo here), or 'auto' (the worker where it can run, else in-process).
+            ``gui`` always runs in-process (traci).
     """
 
     seed: int = 0
@@ -62,31 +66,159 @@ class SessionConfig:
     context_radius_m: float = 60.0
     light_radius_m: float = 120.0
     clear_start_m: float = 6.0
+    sumo_process: str = "auto"
 
     def __post_init__(self):
         if self.context_radius_m <= 0 or self.light_radius_m <= 0 or self.clear_start_m < 0:
             raise ValueError("SessionConfig radii must be positive")
 
 
-def _api(gui: bool):
-    if gui:
+class _InProcess:
+    """SUMO in this process: libsumo, or traci for sumo-gui.  The primitive calls the session is
+    written against; :class:`~ctxdrive_sumo.sim.worker.SumoWorker` makes the same ones in the
+    worker process."""
+
+    def __init__(self, gui: bool):
+        if gui:
+            try:
+                import traci  # noqa: PLC0415 - optional, only for --gui
+            except ImportError:
+                raise SimulationError("--gui needs the traci package (pip install traci)") from None
+            api = traci
+        else:
+            import libsumo as api  # noqa: PLC0415 - imported on first use so importing sim/ stays cheap
+        self.api, self.gui = api, gui
+        self.C = C = api.constants if hasattr(api, "constants") else api
+        self._tls_var = C.TL_RED_YELLOW_GREEN_STATE
+
+    def start(self, cmd: list[str]) -> None:
+        self.api.start(cmd)
+
+    def add_ego_type(self, type_id: str, length: float, width: float, height: float,
+                     color: tuple[int, int, int, int], shape: str) -> None:
+        vt = self.api.vehicletype
+        if type_id not in vt.getIDList():
+            vt.copy("DEFAULT_VEHTYPE", type_id)
+            vt.setVehicleClass(type_id, "passenger")
+            vt.setLength(type_id, length)
+            vt.setWidth(type_id, width)
+            vt.setHeight(type_id, height)
+            vt.setColor(type_id, color)
+            vt.setShapeClass(type_id, shape)
+
+    def add_route(self, route_id: str, edges) -> None:
+        self.api.route.add(route_id, list(edges))
+
+    def light_stops(self) -> list[tuple[str, list[tuple[float, float]]]]:
+        tl, lane = self.api.trafficlight, self.api.lane
+        return [(tls, [tuple(lane.getShape(ln)[-1][:2]) for ln in sorted(set(tl.getControlledLanes(tls)))])
+                for tls in tl.getIDList()]
+
+    def vehicle_positions(self) -> list[tuple[str, float, float]]:
+        v = self.api.vehicle
+        return [(vid, *v.getPosition(vid)) for vid in v.getIDList()]
+
+    def remove_vehicles(self, vids) -> None:
+        for vid in vids:
+            self.api.vehicle.remove(vid)
+
+    def add_ego(self, vid: str, route_id: str, type_id: str, depart_lane: str) -> None:
+        v = self.api.vehicle
+        v.add(vid, route_id, typeID=type_id, depart="now", departLane=depart_lane, departSpeed="0",
+              arrivalPos="max")
+        v.setSpeedMode(vid, 0)
+        v.setLaneChangeMode(vid, 0)
+
+    def subscribe_context(self, vid: str, radius: float) -> None:
+        v, C = self.api.vehicle, self.C
+        v.subscribeContext(vid, C.CMD_GET_VEHICLE_VARIABLE, radius, [
+            C.VAR_POSITION3D, C.VAR_ANGLE, C.VAR_SPEED, C.VAR_TYPE, C.VAR_LANE_ID, C.VAR_LANEPOSITION,
+            C.VAR_SIGNALS])
+        v.subscribeContext(vid, C.CMD_GET_PERSON_VARIABLE, radius, [
+            C.VAR_POSITION3D, C.VAR_ANGLE, C.VAR_SPEED, C.VAR_TYPE, C.VAR_LANE_ID, C.VAR_LANEPOSITION,
+            C.VAR_VEHICLE])
+        self._ego = vid
+        if self.gui:
+            self.api.gui.trackVehicle("View #0", vid)
+            self.api.gui.setZoom("View #0", 800)
+
+    def move(self, front_x: float, front_y: float, angle: float, match_threshold: float, speed: float) -> None:
+        self.api.vehicle.moveToXY(EGO_ID, "", -1, front_x, front_y, angle, keepRoute=2,
+                                  matchThreshold=match_threshold)
+        if self.gui:
+            self.api.vehicle.setSpeed(EGO_ID, max(0.0, speed))
+
+    def set_lights(self, drop: list[str], add: list[str]) -> None:
+        tl = self.api.trafficlight
+        for tls in drop:
+            tl.unsubscribe(tls)
+        for tls in add:
+            tl.subscribe(tls, [self._tls_var])
+
+    def start_step(self) -> None:
+        pass  # in this process the step is made when it is waited for, by finish_step
+
+    def finish_step(self) -> None:
+        self.api.simulationStep()
+
+    def run_bare(self, steps: int) -> None:
+        for _ in range(steps):
+            self.api.simulationStep()
+
+    def results(self):
+        """The last step's (own, rows, lights).  own: the ego's (z, lane id, lane position), None
+        when it left the simulation.  rows, in id order, the ego and persons riding in a vehicle
+        left out: (id, type id, lane id, x, y, z, SUMO angle, speed, lane position, signals), the
+        pose SUMO's (a vehicle's front bumper), signals None for a person.  lights: id -> state."""
+        C, v, ego = self.C, self.api.vehicle, self._ego
+        POS, ANGLE, SPEED, TYPE, LANE, LANEPOS, SIGNALS, VEHICLE = (
+            C.VAR_POSITION3D, C.VAR_ANGLE, C.VAR_SPEED, C.VAR_TYPE, C.VAR_LANE_ID, C.VAR_LANEPOSITION, C.VAR_SIGNALS,
+            C.VAR_VEHICLE)
+        results = v.getContextSubscriptionResults(ego)
+        mine = results.get(ego)
+        if mine is not None:
+            own = (mine[POS][2], mine[LANE], mine[LANEPOS])
+        elif ego in v.getIDList():  # off the network: the context results of a vehicle on no lane leave it out
+            own = (v.getPosition3D(ego)[2], v.getLaneID(ego), v.getLanePosition(ego))
+        else:
+            own = None
+        rows = []
+        for aid in sorted(results):
+            res = results[aid]
+            is_person = VEHICLE in res
+            if aid == ego or (is_person and res[VEHICLE]):
+                continue
+            x, y, z = res[POS]
+            rows.append((aid, res[TYPE], res[LANE], x, y, z, res[ANGLE], res[SPEED], res[LANEPOS],
+                         None if is_person else res[SIGNALS]))
+        tls_var = self._tls_var
+        return own, rows, {tid: res[tls_var] for tid, res in self.api.trafficlight.getAllSubscriptionResults().items()}
+
+    def type_info(self, type_id: str) -> tuple[str, float, float, float]:
+        vt = self.api.vehicletype
+        return vt.getVehicleClass(type_id), vt.getLength(type_id), vt.getWidth(type_id), vt.getHeight(type_id)
+
+    def close(self) -> None:
         try:
-            import traci  # noqa: PLC0415 - optional, only for --gui
-        except ImportError:
-            raise SimulationError("--gui needs the traci package (pip install traci)") from None
-        return traci
-    import libsumo  # noqa: PLC0415 - imported on first use so importing sim/ stays cheap
-    return libsumo
+            self.api.close()
+        except Exception:  # already closed or crashed: nothing left to release
+            pass
 
 
 class SumoSession:
-    """One SUMO simulation for one route.  Use as a context manager; ``close`` is idempotent."""
+    """One SUMO simulation for one route.  Use as a context manager; ``close`` is idempotent.
+
+    SUMO runs in a worker process (:mod:`ctxdrive_sumo.sim.worker`) or in this one, as
+    ``SessionConfig.sumo_process`` says; the logic here is the same for both, written against
+    the engine's primitive calls (:class:`_InProcess`).
+    """
 
     def __init__(self, scenario: Scenario, config: SessionConfig, ego_spec: EgoVehicleSpec):
         self.scenario = scenario
         self.config = config
         self.ego_spec = ego_spec
-        self._api = None
+        self.process = ""  # where SUMO runs once started: 'worker' or 'in-process'
+        self._engine = None
         self._type_cache: dict[str, tuple[float, float, float, int]] = {}
 
     # -- life cycle ---------------------------------------------------------------------
@@ -98,96 +230,68 @@ class SumoSession:
         self.close()
 
     def start(self) -> None:
-        api = _api(self.config.gui)
-        binary = Path(sumo.SUMO_HOME) / "bin" / ("sumo-gui" if self.config.gui else "sumo")
+        gui = self.config.gui
+        binary = Path(sumo.SUMO_HOME) / "bin" / ("sumo-gui" if gui else "sumo")
         # SUMO's collision detection is off: the monitor judges collisions, and SUMO's findings
         # (warnings, under the scenarios' "warn") cost ~10 % of a step and went nowhere.
         cmd = [str(binary), "-c", str(self.scenario.cfg_path), "--seed", str(self.config.seed),
                "--step-length", str(self.scenario.step_length_s), "--no-step-log", "true",
                "--no-warnings", "true", "--duration-log.disable", "true", "--collision.action", "none"]
-        if self.config.gui:
+        if gui:
             cmd += ["--start", "true", "--quit-on-end", "true"]
             if not shutil.which(str(binary)):
                 raise SimulationError(f"sumo-gui not found at {binary}")
         try:
-            api.start(cmd)
+            self.process = resolve_process(self.config.sumo_process, gui)[0]
+        except WorkerUnavailable as exc:
+            raise SimulationError(f"the SUMO worker cannot run here: {exc}") from None
+        engine = SumoWorker(worker_executable()) if self.process == "worker" else _InProcess(gui)
+        try:
+            engine.start(cmd)
         except Exception as exc:
+            engine.close()
             raise SimulationError(f"SUMO failed to start on {self.scenario.cfg_path}: {exc}") from None
-        self._api = api
-        C = api.constants if hasattr(api, "constants") else api
-        self._C = C
-        self._tls_var = C.TL_RED_YELLOW_GREEN_STATE
+        self._engine = engine
         self._lights: set[str] = set()  # subscribed traffic lights
         self._lights_at: tuple[float, float] | None = None  # the ego position they were chosen for
         self._light_stops: list[tuple[str, list[tuple[float, float]]]] = []  # per light, its stop lines
 
     def close(self) -> None:
-        if self._api is not None:
-            api, self._api = self._api, None
-            try:
-                api.close()
-            except Exception:  # already closed or crashed: nothing left to release
-                pass
+        if self._engine is not None:
+            engine, self._engine = self._engine, None
+            engine.close()
 
     def run_bare(self, steps: int) -> None:
         """Step the scenario ``steps`` times with no ego and no subscriptions (the benchmark baseline)."""
-        for _ in range(steps):
-            self._api.simulationStep()
+        self._engine.run_bare(steps)
 
     # -- the ego ------------------------------------------------------------------------
     def spawn_ego(self, plan: RoutePlan) -> EgoDynamicsState:
         """Insert the ego at the plan's first point, heading along the lane, at rest."""
-        api, C, spec = self._api, self._C, self.ego_spec
-        if EGO_TYPE not in api.vehicletype.getIDList():
-            api.vehicletype.copy("DEFAULT_VEHTYPE", EGO_TYPE)
-            api.vehicletype.setVehicleClass(EGO_TYPE, "passenger")
-            api.vehicletype.setLength(EGO_TYPE, spec.length_m)
-            api.vehicletype.setWidth(EGO_TYPE, spec.width_m)
-            api.vehicletype.setHeight(EGO_TYPE, spec.height_m)
-            api.vehicletype.setColor(EGO_TYPE, (230, 30, 30, 255))
-            api.vehicletype.setShapeClass(EGO_TYPE, "passenger/sedan")
-        api.route.add(EGO_ROUTE, list(plan.edges))
-        self._light_stops = [(tls, [tuple(api.lane.getShape(lane)[-1][:2])
-                                    for lane in sorted(set(api.trafficlight.getControlledLanes(tls)))])
-                             for tls in api.trafficlight.getIDList()]
+        engine, spec = self._engine, self.ego_spec
+        engine.add_ego_type(EGO_TYPE, spec.length_m, spec.width_m, spec.height_m, (230, 30, 30, 255),
+                            "passenger/sedan")
+        engine.add_route(EGO_ROUTE, plan.edges)
+        self._light_stops = engine.light_stops()
         x, y, _ = plan.xyz[0]
-        yaw = float(plan.yaw[0])
-        self._clear_start(x, y)
-        first_lane = plan.lane_ids[0]
-        api.vehicle.add(EGO_ID, EGO_ROUTE, typeID=EGO_TYPE, depart="now",
-                        departLane=str(first_lane.rsplit("_", 1)[1]), departSpeed="0", arrivalPos="max")
-        api.vehicle.setSpeedMode(EGO_ID, 0)
-        api.vehicle.setLaneChangeMode(EGO_ID, 0)
-        state = EgoDynamicsState(x=float(x), y=float(y), yaw=yaw)
+        self._clear_start(float(x), float(y))
+        engine.add_ego(EGO_ID, EGO_ROUTE, EGO_TYPE, plan.lane_ids[0].rsplit("_", 1)[1])
+        state = EgoDynamicsState(x=float(x), y=float(y), yaw=float(plan.yaw[0]))
         self.apply_ego(state)
         # the ego's own z and lane come from its entry in its vehicle context (see snapshot)
-        r = self.config.context_radius_m
-        api.vehicle.subscribeContext(EGO_ID, C.CMD_GET_VEHICLE_VARIABLE, r, [
-            C.VAR_POSITION3D, C.VAR_ANGLE, C.VAR_SPEED, C.VAR_TYPE, C.VAR_LANE_ID, C.VAR_LANEPOSITION,
-            C.VAR_SIGNALS])
-        api.vehicle.subscribeContext(EGO_ID, C.CMD_GET_PERSON_VARIABLE, r, [
-            C.VAR_POSITION3D, C.VAR_ANGLE, C.VAR_SPEED, C.VAR_TYPE, C.VAR_LANE_ID, C.VAR_LANEPOSITION,
-            C.VAR_VEHICLE])
-        if self.config.gui:
-            api.gui.trackVehicle("View #0", EGO_ID)
-            api.gui.setZoom("View #0", 800)
+        engine.subscribe_context(EGO_ID, self.config.context_radius_m)
         return state
 
     def _clear_start(self, x: float, y: float) -> None:
         """Remove background vehicles that would overlap the ego's start box."""
-        api, r = self._api, self.config.clear_start_m
-        for vid in api.vehicle.getIDList():
-            px, py = api.vehicle.getPosition(vid)
-            if math.hypot(px - x, py - y) < r + self.ego_spec.length_m:
-                api.vehicle.remove(vid)
+        r = self.config.clear_start_m + self.ego_spec.length_m
+        self._engine.remove_vehicles([vid for vid, px, py in self._engine.vehicle_positions()
+                                      if math.hypot(px - x, py - y) < r])
 
     def apply_ego(self, state: EgoDynamicsState) -> None:
         """Move the SUMO ego to the dynamics pose (moveToXY takes the front bumper and a SUMO angle)."""
         fx, fy = centre_to_front(state.x, state.y, state.yaw, self.ego_spec.length_m)
-        self._api.vehicle.moveToXY(EGO_ID, "", -1, fx, fy, yaw_to_sumo_angle(state.yaw),
-                                   keepRoute=2, matchThreshold=MATCH_THRESHOLD_M)
-        if self.config.gui:
-            self._api.vehicle.setSpeed(EGO_ID, max(0.0, state.speed_mps))
+        self._engine.move(fx, fy, yaw_to_sumo_angle(state.yaw), MATCH_THRESHOLD_M, state.speed_mps)
         at = self._lights_at
         if at is None or (state.x - at[0]) ** 2 + (state.y - at[1]) ** 2 > LIGHT_MARGIN_M ** 2:
             self._choose_lights(state.x, state.y)
@@ -197,15 +301,29 @@ class SumoSession:
         fills their results, and drop the others: SUMO then reports only lights that can matter."""
         r2 = (self.config.light_radius_m + LIGHT_MARGIN_M) ** 2
         near = {tls for tls, stops in self._light_stops if any((sx - x) ** 2 + (sy - y) ** 2 <= r2 for sx, sy in stops)}
-        for tls in sorted(self._lights - near):
-            self._api.trafficlight.unsubscribe(tls)
-        for tls in sorted(near - self._lights):
-            self._api.trafficlight.subscribe(tls, [self._tls_var])
+        self._engine.set_lights(sorted(self._lights - near), sorted(near - self._lights))
         self._lights, self._lights_at = near, (x, y)
 
+    def start_step(self) -> None:
+        """Start SUMO's step to the next tick, with the ego where :meth:`apply_ego` put it.  In the
+        worker SUMO steps while this process goes on, until :meth:`finish_step`; the world must not
+        be read in between (the snapshot already taken is not affected)."""
+        self._stepping(self._engine.start_step)
+
+    def finish_step(self) -> None:
+        """Wait for the step started by :meth:`start_step`; its results make the next snapshot."""
+        self._stepping(self._engine.finish_step)
+
     def step(self) -> None:
+        self.start_step()
+        self.finish_step()
+
+    @staticmethod
+    def _stepping(call) -> None:
         try:
-            self._api.simulationStep()
+            call()
+        except SimulationError:
+            raise
         except Exception as exc:
             raise SimulationError(f"SUMO step failed: {exc}") from None
 
@@ -213,59 +331,34 @@ class SumoSession:
     def snapshot(self, tick: int, ego: EgoDynamicsState, control: Control) -> WorldSnapshot:
         """The world at ``tick``: the ego from the dynamics (SUMO adds z and the lane it mapped
         the ego to), the actors and lights from the subscriptions."""
-        C, spec = self._C, self.ego_spec
-        results = self._api.vehicle.getContextSubscriptionResults(EGO_ID)
-        own = results.get(EGO_ID) or self._ego_off_network()
-        ego_state = EgoState(
-            x=ego.x, y=ego.y, z=float(own[C.VAR_POSITION3D][2]), yaw=ego.yaw, speed_mps=ego.speed_mps,
-            accel_mps2=ego.accel_mps2, steer_rad=ego.steer_rad, length=spec.length_m, width=spec.width_m,
-            height=spec.height_m, lane_id=own[C.VAR_LANE_ID], lane_pos=float(own[C.VAR_LANEPOSITION]),
-            control=control)
-        tls = {tid: res[self._tls_var] for tid, res in self._api.trafficlight.getAllSubscriptionResults().items()}
-        return WorldSnapshot(tick=tick, step_length_s=self.scenario.step_length_s, ego=ego_state,
-                             actors=self._actors(results), tls_states=tls)
-
-    def _ego_off_network(self) -> dict:
-        """The ego's variables when SUMO has it off the network: the context results of a vehicle
-        on no lane leave it out (only an agent that leaves the road gets here)."""
-        v, C = self._api.vehicle, self._C
-        if EGO_ID not in v.getIDList():
+        spec = self.ego_spec
+        own, rows, tls = self._engine.results()
+        if own is None:
             raise SimulationError("the ego vehicle left the SUMO simulation")
-        return {C.VAR_POSITION3D: v.getPosition3D(EGO_ID), C.VAR_LANE_ID: v.getLaneID(EGO_ID),
-                C.VAR_LANEPOSITION: v.getLanePosition(EGO_ID)}
+        z, lane_id, lane_pos = own
+        ego_state = EgoState(
+            x=ego.x, y=ego.y, z=float(z), yaw=ego.yaw, speed_mps=ego.speed_mps, accel_mps2=ego.accel_mps2,
+            steer_rad=ego.steer_rad, length=spec.length_m, width=spec.width_m, height=spec.height_m,
+            lane_id=lane_id, lane_pos=float(lane_pos), control=control)
+        return WorldSnapshot(tick=tick, step_length_s=self.scenario.step_length_s, ego=ego_state,
+                             actors=self._actors(rows), tls_states=tls)
 
     def _type(self, type_id: str) -> tuple[float, float, float, int]:
-        info = self._type_cache.get(type_id)
-        if info is None:
-            vt = self._api.vehicletype
-            vclass = vt.getVehicleClass(type_id)
-            info = (vt.getLength(type_id), vt.getWidth(type_id), vt.getHeight(type_id),
-                    int(_KIND_OF_VCLASS.get(vclass, ActorKind.CAR)))
-            self._type_cache[type_id] = info
+        vclass, length, width, height = self._engine.type_info(type_id)
+        info = self._type_cache[type_id] = (length, width, height, int(_KIND_OF_VCLASS.get(vclass, ActorKind.CAR)))
         return info
 
-    def _actors(self, results: dict) -> Actors:
-        """Actors from the context results, in id order (deterministic).  Plain math per actor:
-        there are a handful, and numpy calls on tiny arrays would cost more than the work."""
-        C = self._C
-        POS, ANGLE, SPEED, TYPE, LANE, LANEPOS, SIGNALS, VEHICLE = (
-            C.VAR_POSITION3D, C.VAR_ANGLE, C.VAR_SPEED, C.VAR_TYPE, C.VAR_LANE_ID, C.VAR_LANEPOSITION, C.VAR_SIGNALS,
-            C.VAR_VEHICLE)
+    def _actors(self, rows) -> Actors:
+        """Actors from the engine's rows (see :meth:`_InProcess.results`), in id order.  Plain math
+        per actor: there are a handful, and numpy calls on tiny arrays would cost more than the work."""
         pedestrian, types = int(ActorKind.PEDESTRIAN), self._type_cache
-        rows = []
-        for aid in sorted(results):
-            res = results[aid]
-            is_person = VEHICLE in res
-            if aid == EGO_ID or (is_person and res[VEHICLE]):
-                continue  # the ego; a person riding in a vehicle
-            type_id = res[TYPE]
+        actors = []
+        for aid, type_id, lane, x, y, z, angle, speed, lane_pos, signals in rows:
             length, width, height, kind = types.get(type_id) or self._type(type_id)
-            x, y, z = res[POS]
-            yaw = sumo_angle_to_yaw(res[ANGLE])
-            if is_person:  # a person's position is its centre; a vehicle's its front bumper
+            yaw = sumo_angle_to_yaw(angle)
+            if signals is None:  # a person: its position is its centre; a vehicle's its front bumper
                 kind, signals = pedestrian, 0
             else:
-                (x, y), signals = front_to_centre(x, y, yaw, length), res[SIGNALS]
-            rows.append((aid, type_id, kind, x, y, z, yaw, res[SPEED], length, width, height, res[LANE],
-                         res[LANEPOS], signals))
-        return Actors.from_rows(rows)
+                x, y = front_to_centre(x, y, yaw, length)
+            actors.append((aid, type_id, kind, x, y, z, yaw, speed, length, width, height, lane, lane_pos, signals))
+        return Actors.from_rows(actors)
