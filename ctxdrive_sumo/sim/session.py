@@ -123,30 +123,30 @@ class _InProcess:
             self.api.vehicle.remove(vid)
 
     def add_ego(self, vid: str, route_id: str, type_id: str, depart_lane: str) -> None:
-        v = self.api.vehicle
+        """Insert the ego, the vehicle that ``move`` and ``subscribe_context`` then mean."""
+        self._ego, v = vid, self.api.vehicle
         v.add(vid, route_id, typeID=type_id, depart="now", departLane=depart_lane, departSpeed="0",
               arrivalPos="max")
         v.setSpeedMode(vid, 0)
         v.setLaneChangeMode(vid, 0)
 
-    def subscribe_context(self, vid: str, radius: float) -> None:
-        v, C = self.api.vehicle, self.C
+    def subscribe_context(self, radius: float) -> None:
+        v, C, vid = self.api.vehicle, self.C, self._ego
         v.subscribeContext(vid, C.CMD_GET_VEHICLE_VARIABLE, radius, [
             C.VAR_POSITION3D, C.VAR_ANGLE, C.VAR_SPEED, C.VAR_TYPE, C.VAR_LANE_ID, C.VAR_LANEPOSITION,
             C.VAR_SIGNALS])
         v.subscribeContext(vid, C.CMD_GET_PERSON_VARIABLE, radius, [
             C.VAR_POSITION3D, C.VAR_ANGLE, C.VAR_SPEED, C.VAR_TYPE, C.VAR_LANE_ID, C.VAR_LANEPOSITION,
             C.VAR_VEHICLE])
-        self._ego = vid
         if self.gui:
             self.api.gui.trackVehicle("View #0", vid)
             self.api.gui.setZoom("View #0", 800)
 
     def move(self, front_x: float, front_y: float, angle: float, match_threshold: float, speed: float) -> None:
-        self.api.vehicle.moveToXY(EGO_ID, "", -1, front_x, front_y, angle, keepRoute=2,
+        self.api.vehicle.moveToXY(self._ego, "", -1, front_x, front_y, angle, keepRoute=2,
                                   matchThreshold=match_threshold)
         if self.gui:
-            self.api.vehicle.setSpeed(EGO_ID, max(0.0, speed))
+            self.api.vehicle.setSpeed(self._ego, max(0.0, speed))
 
     def set_lights(self, drop: list[str], add: list[str]) -> None:
         tl = self.api.trafficlight
@@ -279,7 +279,7 @@ class SumoSession:
         state = EgoDynamicsState(x=float(x), y=float(y), yaw=float(plan.yaw[0]))
         self.apply_ego(state)
         # the ego's own z and lane come from its entry in its vehicle context (see snapshot)
-        engine.subscribe_context(EGO_ID, self.config.context_radius_m)
+        engine.subscribe_context(self.config.context_radius_m)
         return state
 
     def _clear_start(self, x: float, y: float) -> None:

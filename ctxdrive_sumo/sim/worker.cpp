@@ -129,7 +129,7 @@ double dbl(const TraCIResults& vars, int var) { return static_cast<const TraCIDo
 const TraCIPosition& pos(const TraCIResults& vars, int var) { return static_cast<const TraCIPosition&>(*vars.at(var)); }
 
 // -- the session's state ------------------------------------------------------------------
-std::string ego;                    // the vehicle whose context is subscribed (command C)
+std::string ego;                    // the vehicle inserted by command A: moved, and its context subscribed
 std::set<std::string> types_sent;   // vTypes whose size and class the client has
 
 const std::vector<int> VEHICLE_VARS = {VAR_POSITION3D, VAR_ANGLE, VAR_SPEED, VAR_TYPE, VAR_LANE_ID,
@@ -283,30 +283,34 @@ std::string remove(const Fields& f) {
 // A: insert the ego, SUMO's speed and lane-change control off; fields: id route type depart_lane.
 std::string add_ego(const Fields& f) {
     Vehicle::add(f.at(0), f.at(1), f.at(2), "now", f.at(3), "base", "0", "current", "max");
-    Vehicle::setSpeedMode(f.at(0), 0);
-    Vehicle::setLaneChangeMode(f.at(0), 0);
+    ego = f[0];
+    Vehicle::setSpeedMode(ego, 0);
+    Vehicle::setLaneChangeMode(ego, 0);
     return "";
 }
 
-// C: subscribe the vehicles and persons around the ego; fields: id radius.
+// C: subscribe the vehicles and persons around the ego; fields: radius.
 std::string subscribe_context(const Fields& f) {
-    ego = f.at(0);
-    const double radius = num(f.at(1));
+    const double radius = num(f.at(0));
     Vehicle::subscribeContext(ego, CMD_GET_VEHICLE_VARIABLE, radius, VEHICLE_VARS);
     Vehicle::subscribeContext(ego, CMD_GET_PERSON_VARIABLE, radius, PERSON_VARS);
     return "";
 }
 
-// T: one tick: move the ego (moveToXY, keepRoute 2; x empty: no move), drop and add light
-// subscriptions, step, and return the results; fields: x y angle match_threshold n_drop, the
-// n_drop lights to drop, then the lights to add.
-std::string tick(const Fields& f) {
-    if (!f.at(0).empty()) Vehicle::moveToXY(ego, "", -1, num(f[0]), num(f.at(1)), num(f.at(2)), 2, num(f.at(3)));
-    const size_t drop = std::stoul(f.at(4));
-    for (size_t i = 5; i < f.size(); ++i) {
-        if (i < 5 + drop) TrafficLight::unsubscribe(f[i]);
+// U: change the light subscriptions; fields: n_drop, the n_drop lights to drop, the lights to add.
+std::string set_lights(const Fields& f) {
+    const size_t drop = std::stoul(f.at(0));
+    for (size_t i = 1; i < f.size(); ++i) {
+        if (i <= drop) TrafficLight::unsubscribe(f[i]);
         else TrafficLight::subscribe(f[i], {TL_RED_YELLOW_GREEN_STATE});
     }
+    return "";
+}
+
+// T: one tick: move the ego (moveToXY, keepRoute 2; x empty: no move), step, and return the
+// results; fields: x y angle match_threshold.
+std::string tick(const Fields& f) {
+    if (!f.at(0).empty()) Vehicle::moveToXY(ego, "", -1, num(f[0]), num(f.at(1)), num(f.at(2)), 2, num(f.at(3)));
     Simulation::step();
     return results();
 }
@@ -354,6 +358,7 @@ int main(int argc, char** argv) {
                 case 'D': body = remove(f); break;
                 case 'A': body = add_ego(f); break;
                 case 'C': body = subscribe_context(f); break;
+                case 'U': body = set_lights(f); break;
                 case 'T': body = tick(f); break;
                 case 'B': body = bare(f); break;
                 default: throw std::runtime_error(std::string("worker: unknown command '") + cmd + "'");

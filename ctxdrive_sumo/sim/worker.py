@@ -122,10 +122,10 @@ def _number(v: float) -> str:
 class SumoWorker:
     """The client of one worker process: one SUMO simulation, one request at a time.
 
-    ``move`` and ``set_lights`` are held and sent with the step: ``start_step`` sends the
-    request and returns at once, and ``finish_step`` waits for the reply, which brings the
-    step's results, so a tick costs one round trip and this process can work while SUMO
-    steps.  Every method raises :class:`SimulationError` when SUMO fails or the worker is gone.
+    ``move`` is held and sent with the step: ``start_step`` sends the request and returns at
+    once, and ``finish_step`` waits for the reply, which brings the step's results, so a tick
+    costs one round trip and this process can work while SUMO steps.  Every method raises
+    :class:`SimulationError` when SUMO fails or the worker is gone.
     """
 
     def __init__(self, exe: Path):
@@ -149,8 +149,7 @@ class SumoWorker:
         self._requests = self._replies = 0
         self._subscribed = False
         self._pending = ""  # the command of the step started and not yet finished
-        self._move: tuple[str, ...] = ()
-        self._lights: tuple[list[str], list[str]] = ([], [])
+        self._move: tuple[str, ...] = ("", "", "", "")  # none: the worker leaves the ego where it is
         self._last = ""  # the last step's results, decoded by results()
         self._types: dict[str, tuple[str, float, float, float]] = {}
 
@@ -234,24 +233,24 @@ class SumoWorker:
     def add_ego(self, vid: str, route_id: str, type_id: str, depart_lane: str) -> None:
         self._call("A", vid, route_id, type_id, depart_lane)
 
-    def subscribe_context(self, vid: str, radius: float) -> None:
-        self._call("C", vid, _number(radius))
+    def subscribe_context(self, radius: float) -> None:
+        self._call("C", _number(radius))
         self._subscribed = True
 
     def move(self, front_x: float, front_y: float, angle: float, match_threshold: float, speed: float) -> None:
         self._move = (_number(front_x), _number(front_y), _number(angle), _number(match_threshold))
 
     def set_lights(self, drop: list[str], add: list[str]) -> None:
-        self._lights = (self._lights[0] + drop, self._lights[1] + add)
+        if drop or add:  # every 30 m of the ego's way or so: a round trip of its own
+            self._call("U", str(len(drop)), *drop, *add)
 
     def start_step(self) -> None:
         if not self._subscribed:  # no ego yet: a plain step
             self._send("B", ("1",))
             self._pending = "B"
             return
-        move, (drop, add) = self._move or ("", "", "", ""), self._lights
-        self._move, self._lights = (), ([], [])
-        self._send("T", (*move, str(len(drop)), *drop, *add))
+        self._send("T", self._move)
+        self._move = ("", "", "", "")
         self._pending = "T"
 
     def finish_step(self) -> None:
