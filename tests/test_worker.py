@@ -135,6 +135,25 @@ def test_where_sumo_runs(monkeypatch):
         worker.worker_executable.cache_clear()
 
 
+@needs_worker
+def test_a_failed_build_or_an_unusable_cache_falls_back_with_the_reason(monkeypatch, tmp_path):
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
+    monkeypatch.setenv("CXX", "/bin/false")  # a compiler that fails
+    worker.worker_executable.cache_clear()
+    try:
+        process, why = worker.resolve_process("auto", gui=False)
+        assert process == "in-process" and "compiling worker.cpp failed" in why
+        (tmp_path / "file").write_text("")
+        monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "file"))  # a cache folder that cannot be made
+        monkeypatch.delenv("CXX")
+        worker.worker_executable.cache_clear()
+        process, why = worker.resolve_process("auto", gui=False)
+        assert process == "in-process" and str(tmp_path / "file") in why
+    finally:
+        worker.worker_executable.cache_clear()
+    assert not list((tmp_path / "cache").glob("**/sumo-worker-*"))  # no half-built file left
+
+
 @needs_town05
 def test_sumo_eval_asked_for_a_worker_it_cannot_have_exits_2(monkeypatch, tmp_path, capsys):
     monkeypatch.setattr(os, "sched_getaffinity", lambda pid: {0})

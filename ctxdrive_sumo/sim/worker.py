@@ -66,7 +66,8 @@ def _cache_dir() -> Path:
 @functools.lru_cache(maxsize=None)
 def worker_executable() -> Path:
     """The compiled worker, built on first use; raises :class:`WorkerUnavailable` with the reason
-    it cannot be (not Linux, one core, no compiler, no libsumo C++ library, a failed build)."""
+    it cannot be (not Linux, one core, no compiler, no libsumo C++ library, a failed build, a
+    cache folder it cannot write or run from)."""
     if not sys.platform.startswith("linux") or not hasattr(os, "memfd_create"):
         raise WorkerUnavailable("the worker needs Linux")
     if len(os.sched_getaffinity(0)) < 2:
@@ -77,25 +78,32 @@ def worker_executable() -> Path:
     key = hashlib.sha256(b"\0".join([SOURCE.read_bytes(), str(so.resolve()).encode(),
                                      str(so.stat().st_mtime_ns).encode(), cxx.encode()])).hexdigest()[:16]
     exe = _cache_dir() / f"sumo-worker-{key}"
-    if not exe.exists():
-        exe.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=exe.parent, prefix=exe.name + ".")
-        os.close(fd)
-        try:
-            proc = subprocess.run([cxx, "-O2", "-std=c++17", str(SOURCE), f"-I{include}", f"-L{lib}", "-lsumocpp",
-                                   f"-Wl,-rpath,{lib}", "-o", tmp], capture_output=True, text=True, timeout=600)
-            if proc.returncode != 0:
-                last = (proc.stderr.strip().splitlines() or ["no message"])[-1]
-                raise WorkerUnavailable(f"compiling {SOURCE.name} failed: {last}")
-            os.chmod(tmp, 0o755)
-            os.replace(tmp, exe)  # atomic: a concurrent run sees the old state or the whole file
-        finally:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
-    check = subprocess.run([str(exe)], capture_output=True, text=True)
+    try:
+        if not exe.exists():
+            _build(cxx, include, lib, exe)
+        check = subprocess.run([str(exe)], capture_output=True, text=True, timeout=60)
+    except (OSError, subprocess.TimeoutExpired) as exc:  # e.g. a read-only or noexec cache folder
+        raise WorkerUnavailable(f"{exe}: {exc}") from None
     if check.returncode != 2 or "usage" not in check.stderr:  # e.g. the loader cannot find libsumocpp
         raise WorkerUnavailable(f"{exe} does not run: {check.stderr.strip()[-200:] or check.returncode}")
     return exe
+
+
+def _build(cxx: str, include: Path, lib: Path, exe: Path) -> None:
+    exe.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=exe.parent, prefix=exe.name + ".")
+    os.close(fd)
+    try:
+        proc = subprocess.run([cxx, "-O2", "-std=c++17", str(SOURCE), f"-I{include}", f"-L{lib}", "-lsumocpp",
+                               f"-Wl,-rpath,{lib}", "-o", tmp], capture_output=True, text=True, timeout=600)
+        if proc.returncode != 0:
+            last = (proc.stderr.strip().splitlines() or ["no message"])[-1]
+            raise WorkerUnavailable(f"compiling {SOURCE.name} failed: {last}")
+        os.chmod(tmp, 0o755)
+        os.replace(tmp, exe)  # atomic: a concurrent run sees no file or the whole one
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
 
 
 def resolve_process(requested: str, gui: bool) -> tuple[str, str]:
