@@ -136,6 +136,8 @@ def _drive(session: SumoSession, route: RouteStart, agent, monitor, sensor_suite
             ego = contact.resolve(snap, step_bicycle(ego, control, config.ego, dt))
             session.apply_ego(ego)
             session.start_step()
+            if sensor_suite is not None and session.steps_in_background:  # the next frame's pose-only layers
+                sensor_suite.prepare(ego.x, ego.y, ego.yaw, snap.ego.z)
         verdict = monitor.update(snap)
         if callbacks:
             _call(callbacks, "on_step", StepInfo(route, snap, obs, control, verdict.events,

@@ -137,10 +137,18 @@ def draw_actors(image: np.ndarray, snapshot: WorldSnapshot, m: np.ndarray, cfg: 
     fill_convex_centres(image, corners @ m[:2, :2].T + m[:2, 2], values)
 
 
-def render_bev(static: BevStatic, snapshot: WorldSnapshot, cfg: BevConfig) -> np.ndarray:
-    """The BEV semantic map (H, W) uint8 of :class:`BevClass` for ``snapshot``; a pure function."""
-    m = bev_from_world_matrix(snapshot.ego.xy, snapshot.ego.yaw, cfg)
-    image = warp_static(static.raster, m, cfg)
+def bev_ground(static: BevStatic, ego_xy, ego_yaw_rad: float, cfg: BevConfig) -> tuple[np.ndarray, np.ndarray]:
+    """What a frame needs of the ego's pose alone: its :func:`bev_from_world_matrix` and the static
+    classes seen from there (:func:`warp_static`), to draw the lights and actors on."""
+    m = bev_from_world_matrix(ego_xy, ego_yaw_rad, cfg)
+    return m, warp_static(static.raster, m, cfg)
+
+
+def render_bev(static: BevStatic, snapshot: WorldSnapshot, cfg: BevConfig,
+               ground: tuple[np.ndarray, np.ndarray] | None = None) -> np.ndarray:
+    """The BEV semantic map (H, W) uint8 of :class:`BevClass` for ``snapshot``; a pure function.
+    ``ground``: :func:`bev_ground` for the snapshot's ego, made beforehand (it is drawn on)."""
+    m, image = ground or bev_ground(static, snapshot.ego.xy, snapshot.ego.yaw, cfg)
     draw_lights(image, static, snapshot, m, cfg)
     draw_actors(image, snapshot, m, cfg)
     return image

@@ -84,16 +84,32 @@ def frame_faces(static: CameraStatic, snapshot: WorldSnapshot, far_m: float) -> 
                                lamps.faces, lit, _LAMP_BIAS_M, snapshot.actors, static.actors)
 
 
+def camera_grounds(static: CameraStatic, views: Mapping[str, CameraView], outputs: Mapping[str, frozenset[str]],
+                   ego_xy, ego_z: float, ego_yaw_rad: float) -> dict[str, tuple[CameraPose, dict[str, np.ndarray]]]:
+    """What a frame needs of the ego's pose alone: per camera named in ``outputs``, its pose and its
+    empty scene (sky and ground, the requested outputs), for the faces to be painted on."""
+    grounds = {}
+    for name, kinds in outputs.items():
+        view = views[name]
+        pose = camera_pose(view.cfg, ego_xy, ego_z, ego_yaw_rad)
+        grounds[name] = pose, _ground(static, view, pose, ego_z, frozenset(kinds))
+    return grounds
+
+
 def render_cameras(static: CameraStatic, views: Mapping[str, CameraView], snapshot: WorldSnapshot,
-                   outputs: Mapping[str, frozenset[str]]) -> dict[str, dict[str, np.ndarray]]:
+                   outputs: Mapping[str, frozenset[str]],
+                   grounds: Mapping[str, tuple[CameraPose, dict]] | None = None) -> dict[str, dict[str, np.ndarray]]:
     """Render the cameras named in ``outputs`` (camera name -> requested outputs): name -> {'rgb':
     (H, W, 3) uint8, 'semantic': (H, W) uint8, 'depth': (H, W) float32 m}, only the requested keys.
+    ``grounds``: :func:`camera_grounds` for the snapshot's ego, made beforehand (they are painted on).
     A pure function of its arguments (the static near-face memo changes no result)."""
     if not outputs:
         return {}
     far = max(views[name].cfg.far_m for name in outputs)
     faces = frame_faces(static, snapshot, far + 5.0)
     ego = snapshot.ego
+    if grounds is None:
+        grounds = camera_grounds(static, views, outputs, ego.xy, ego.z, ego.yaw)
     rigs: dict[tuple[float, ...], list[str]] = {}  # cameras mounted at one point share culls, fog and projection
     for name in outputs:
         cfg = views[name].cfg
@@ -101,11 +117,12 @@ def render_cameras(static: CameraStatic, views: Mapping[str, CameraView], snapsh
     images = {}
     for names in rigs.values():
         rig = [views[n] for n in names]
-        poses = [camera_pose(v.cfg, ego.xy, ego.z, ego.yaw) for v in rig]
+        pos = grounds[names[0]][0].pos
         order, rgb, plane_d = cull_and_sort(faces.centre, faces.radius, faces.normal, faces.bias, faces.rgb,
-                                            poses[0].pos, rig[0].cfg.far_m, rig[0].cfg.fog_start_m, HAZE)
-        for name, view, pose in zip(names, rig, poses):
-            images[name] = out = _ground(static, view, pose, ego.z, frozenset(outputs[name]))
+                                            pos, rig[0].cfg.far_m, rig[0].cfg.fog_start_m, HAZE)
+        for name, view in zip(names, rig):
+            pose, out = grounds[name]
+            images[name] = out
             cfg = view.cfg
             cx, cy = cfg.principal_px
             paint_faces(faces.verts, faces.start, faces.convex, order, rgb, faces.cls, faces.normal, plane_d,

@@ -318,6 +318,12 @@ class SumoSession:
         self.start_step()
         self.finish_step()
 
+    @property
+    def steps_in_background(self) -> bool:
+        """Whether SUMO steps between :meth:`start_step` and :meth:`finish_step` while this process
+        goes on (in the worker), so that work put there costs no wall time."""
+        return self.process == "worker"
+
     @staticmethod
     def _stepping(call) -> None:
         try:
