@@ -1,5 +1,5 @@
 // The SUMO worker: SUMO driven through libsumo's C++ library in a process of its own, so that
-// no Python runs on SUMO's core between two steps (README, "Design: SUMO in a worker process").
+// no Python runs on SUMO's core between two steps (README, "SUMO in a worker process").
 // ctxdrive_sumo/sim/worker.py compiles it on first use against the eclipse-sumo wheel's
 // headers and libsumocpp, starts it, and is its only client; the session logic stays in Python.
 //
