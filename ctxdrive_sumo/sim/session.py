@@ -1,4 +1,5 @@
-"""The SUMO session: the only module that talks to libsumo (or to traci for sumo-gui).
+"""The SUMO session: the only module that talks to SUMO (libsumo here, the C++ worker of
+:mod:`ctxdrive_sumo.sim.worker`, or traci for sumo-gui).
 
 One session drives one route: it starts SUMO on the scenario's sumocfg with a
 seed, inserts the ego as a SUMO vehicle of a dedicated type (so background
