@@ -119,6 +119,11 @@ def test_sumo_errors_come_back_and_the_worker_goes_on(tmp_path):
     w.close()  # idempotent
 
 
+def test_a_worker_that_cannot_start_is_a_simulation_error(tmp_path):
+    with pytest.raises(SimulationError, match="did not start"):
+        worker.SumoWorker(tmp_path / "deleted-sumo-worker")
+
+
 def test_where_sumo_runs(monkeypatch):
     assert worker.resolve_process("in-process", gui=False) == ("in-process", "")
     assert worker.resolve_process("auto", gui=True) == ("in-process", "")

@@ -146,9 +146,11 @@ class SumoWorker:
             self._flags = mmap.mmap(memfd, mmap.PAGESIZE)
             self._proc = subprocess.Popen([str(exe), str(req_r), str(rep_w), str(memfd)],
                                           pass_fds=(req_r, rep_w, memfd), stdin=subprocess.DEVNULL)
-        except BaseException:
+        except BaseException as exc:
             os.close(req_w)
             os.close(rep_r)
+            if isinstance(exc, OSError):  # e.g. the cached executable was deleted meanwhile
+                raise SimulationError(f"the SUMO worker did not start: {exc}") from None
             raise
         finally:
             for fd in (memfd, req_r, rep_w):  # the worker's ends
