@@ -106,6 +106,50 @@ def test_a_killed_worker_ends_the_route_as_simulation_crashed():
 
 
 @needs_worker
+@needs_town05
+def test_steps_without_a_snapshot_lose_nothing():
+    """A type first seen in a step whose results nobody read is still known at the next snapshot."""
+    from ctxdrive_sumo.control import Control
+    from ctxdrive_sumo.sim.session import SessionConfig, SumoSession
+    from ctxdrive_sumo.sim.dynamics import EgoVehicleSpec
+
+    scenario = load_scenario(TOWN05_SHORT)
+    plan = plan_route(load_world(scenario.net_path), scenario.read_routes()[0])
+    snaps = {}
+    for process in ("worker", "in-process"):
+        with SumoSession(scenario, SessionConfig(seed=0, sumo_process=process), EgoVehicleSpec()) as session:
+            session.step()
+            ego = session.spawn_ego(plan)
+            for _ in range(3):
+                session.step()
+            snap = session.snapshot(3, ego, Control())
+            snaps[process] = (snap.actors.ids, snap.actors.boxes)
+    assert snaps["worker"] == snaps["in-process"] and len(snaps["worker"][0]) > 0
+
+
+@needs_worker
+@needs_town05
+def test_an_interrupted_call_breaks_the_worker_and_close_still_ends_it():
+    def interrupt(*_):
+        raise KeyboardInterrupt
+
+    w = worker.SumoWorker(worker.worker_executable())
+    old = signal.signal(signal.SIGALRM, interrupt)
+    try:
+        w.start(["sumo", "-c", str(TOWN05_SHORT), "--no-step-log", "true"])
+        signal.setitimer(signal.ITIMER_REAL, 0.2)
+        with pytest.raises(KeyboardInterrupt):
+            w.run_bare(100_000)  # interrupted half-way: its reply never read
+        with pytest.raises(SimulationError, match="interrupted"):
+            w.vehicle_positions()  # not the bare steps' reply taken for this one
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, old)
+        w.close()
+    assert _worker_pids() == []
+
+
+@needs_worker
 def test_sumo_errors_come_back_and_the_worker_goes_on(tmp_path):
     w = worker.SumoWorker(worker.worker_executable())
     try:
@@ -130,44 +174,44 @@ def test_where_sumo_runs(monkeypatch):
     with pytest.raises(ValueError):
         worker.resolve_process("elsewhere", gui=False)
     monkeypatch.setattr(os, "sched_getaffinity", lambda pid: {0})
-    worker.worker_executable.cache_clear()
+    worker._find_or_build.cache_clear()
     try:
         process, why = worker.resolve_process("auto", gui=False)
         assert process == "in-process" and "one CPU core" in why
         with pytest.raises(worker.WorkerUnavailable, match="one CPU core"):
             worker.resolve_process("worker", gui=False)
     finally:
-        worker.worker_executable.cache_clear()
+        worker._find_or_build.cache_clear()
 
 
 @needs_worker
 def test_a_failed_build_or_an_unusable_cache_falls_back_with_the_reason(monkeypatch, tmp_path):
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
     monkeypatch.setenv("CXX", "/bin/false")  # a compiler that fails
-    worker.worker_executable.cache_clear()
+    worker._find_or_build.cache_clear()
     try:
         process, why = worker.resolve_process("auto", gui=False)
         assert process == "in-process" and "compiling worker.cpp failed" in why
         (tmp_path / "file").write_text("")
         monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "file"))  # a cache folder that cannot be made
         monkeypatch.delenv("CXX")
-        worker.worker_executable.cache_clear()
+        worker._find_or_build.cache_clear()
         process, why = worker.resolve_process("auto", gui=False)
         assert process == "in-process" and str(tmp_path / "file") in why
     finally:
-        worker.worker_executable.cache_clear()
+        worker._find_or_build.cache_clear()
     assert not list((tmp_path / "cache").glob("**/sumo-worker-*"))  # no half-built file left
 
 
 @needs_town05
 def test_sumo_eval_asked_for_a_worker_it_cannot_have_exits_2(monkeypatch, tmp_path, capsys):
     monkeypatch.setattr(os, "sched_getaffinity", lambda pid: {0})
-    worker.worker_executable.cache_clear()
+    worker._find_or_build.cache_clear()
     try:
         code = sumo_eval([str(TOWN05_SHORT), "--route-ids", "0", "--out", str(tmp_path / "run"), "-q",
                           "--sumo-process", "worker"])
     finally:
-        worker.worker_executable.cache_clear()
+        worker._find_or_build.cache_clear()
     err = capsys.readouterr().err.strip()
     assert code == 2 and len(err.splitlines()) == 1
     assert "--sumo-process worker" in err and "one CPU core" in err

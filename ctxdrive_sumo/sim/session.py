@@ -89,6 +89,7 @@ class _InProcess:
         else:
             import libsumo as api  # noqa: PLC0415 - imported on first use so importing sim/ stays cheap
         self.api, self.gui = api, gui
+        self._move = None  # the ego's pose for the next step (see move)
         self.C = C = api.constants if hasattr(api, "constants") else api
         self._tls_var = C.TL_RED_YELLOW_GREEN_STATE
 
@@ -144,10 +145,7 @@ class _InProcess:
             self.api.gui.setZoom("View #0", 800)
 
     def move(self, front_x: float, front_y: float, angle: float, match_threshold: float, speed: float) -> None:
-        self.api.vehicle.moveToXY(self._ego, "", -1, front_x, front_y, angle, keepRoute=2,
-                                  matchThreshold=match_threshold)
-        if self.gui:
-            self.api.vehicle.setSpeed(self._ego, max(0.0, speed))
+        self._move = (front_x, front_y, angle, match_threshold, speed)  # made by finish_step, as the worker does
 
     def set_lights(self, drop: list[str], add: list[str]) -> None:
         tl = self.api.trafficlight
@@ -160,6 +158,12 @@ class _InProcess:
         pass  # in this process the step is made when it is waited for, by finish_step
 
     def finish_step(self) -> None:
+        move, self._move = self._move, None
+        if move is not None:
+            x, y, angle, match_threshold, speed = move
+            self.api.vehicle.moveToXY(self._ego, "", -1, x, y, angle, keepRoute=2, matchThreshold=match_threshold)
+            if self.gui:
+                self.api.vehicle.setSpeed(self._ego, max(0.0, speed))
         self.api.simulationStep()
 
     def run_bare(self, steps: int) -> None:
@@ -249,8 +253,10 @@ class SumoSession:
         engine = SumoWorker(worker_executable()) if self.process == "worker" else _InProcess(gui)
         try:
             engine.start(cmd)
-        except Exception as exc:
+        except BaseException as exc:
             engine.close()
+            if not isinstance(exc, Exception):  # KeyboardInterrupt
+                raise
             raise SimulationError(f"SUMO failed to start on {self.scenario.cfg_path}: {exc}") from None
         self._engine = engine
         self._lights: set[str] = set()  # subscribed traffic lights
@@ -329,9 +335,7 @@ class SumoSession:
     def _stepping(call) -> None:
         try:
             call()
-        except SimulationError:
-            raise
-        except Exception as exc:
+        except Exception as exc:  # libsumo's or traci's errors, or the worker's SimulationError
             raise SimulationError(f"SUMO step failed: {exc}") from None
 
     # -- the snapshot -------------------------------------------------------------------

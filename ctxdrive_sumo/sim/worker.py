@@ -19,10 +19,12 @@ import functools
 import hashlib
 import mmap
 import os
+import select
 import shutil
 import subprocess
 import sys
 import tempfile
+import weakref
 from pathlib import Path
 
 from ctxdrive_sumo.errors import SimulationError
@@ -63,11 +65,30 @@ def _cache_dir() -> Path:
     return Path(base) / "ctxdrive-sumo"
 
 
-@functools.lru_cache(maxsize=None)
 def worker_executable() -> Path:
     """The compiled worker, built on first use; raises :class:`WorkerUnavailable` with the reason
     it cannot be (not Linux, one core, no compiler, no libsumo C++ library, a failed build, a
-    cache folder it cannot write or run from)."""
+    cache folder it cannot write or run from).  The outcome is remembered for the process, a
+    failure too, but an executable deleted meanwhile is built again."""
+    found = _find_or_build()
+    if isinstance(found, Path) and not found.exists():
+        _find_or_build.cache_clear()
+        found = _find_or_build()
+    if isinstance(found, str):
+        raise WorkerUnavailable(found)
+    return found
+
+
+@functools.lru_cache(maxsize=None)
+def _find_or_build() -> Path | str:
+    """The worker's executable, or why there is none."""
+    try:
+        return _executable()
+    except WorkerUnavailable as exc:
+        return str(exc)
+
+
+def _executable() -> Path:
     if not sys.platform.startswith("linux") or not hasattr(os, "memfd_create"):
         raise WorkerUnavailable("the worker needs Linux")
     if len(os.sched_getaffinity(0)) < 2:
@@ -156,6 +177,9 @@ class SumoWorker:
             for fd in (memfd, req_r, rep_w):  # the worker's ends
                 os.close(fd)
         self._w, self._r = req_w, rep_r
+        # kills the worker should this client be dropped unclosed (close() does it in order)
+        self._finalizer = weakref.finalize(self, _kill, self._proc, (req_w, rep_r), self._flags)
+        self._broken = ""  # why the protocol is out of step, if it is
         self._requests = self._replies = 0
         self._subscribed = False
         self._pending = ""  # the command of the step started and not yet finished
@@ -165,20 +189,33 @@ class SumoWorker:
 
     # -- the protocol -------------------------------------------------------------------
     def _call(self, cmd: str, *fields: str) -> str:
+        if self._pending:
+            raise SimulationError(f"SUMO worker: '{cmd}' sent while a step is in flight")
         self._send(cmd, fields)
         return self._receive()
 
     def _send(self, cmd: str, fields) -> None:
         body = (cmd + US.join(fields)).encode()
-        self._write(len(body).to_bytes(4, sys.byteorder) + body)
+        self._exchange(self._write, len(body).to_bytes(4, sys.byteorder) + body)
         self._requests = (self._requests + 1) & 0xFF
         self._flags[0] = self._requests
 
-    def _receive(self) -> str:
-        reply = self._read_reply()
+    def _receive(self, timeout_s: float | None = None) -> str:
+        reply = self._exchange(self._read_reply, timeout_s)
         if reply[0] == "E":
-            raise SimulationError(f"SUMO: {reply[1:]}")
+            raise SimulationError(reply[1:])
         return reply[1:]
+
+    def _exchange(self, io, arg):
+        """``io(arg)``; an exception there (the worker gone, or KeyboardInterrupt half-way through
+        a message) leaves the protocol out of step, so the worker is broken from then on."""
+        if self._broken:
+            raise SimulationError(self._broken)
+        try:
+            return io(arg)
+        except BaseException as exc:
+            self._broken = str(exc) if isinstance(exc, SimulationError) else "the SUMO worker was interrupted"
+            raise
 
     def _write(self, data: bytes) -> None:
         view = memoryview(data)
@@ -188,19 +225,23 @@ class SumoWorker:
         except BrokenPipeError:
             raise SimulationError(self._gone()) from None
 
-    def _read_reply(self) -> str:
+    def _read_reply(self, timeout_s: float | None) -> str:
         flags, want = self._flags, (self._replies + 1) & 0xFF
-        self._replies = want
-        spins = _SPIN_READS
+        spins = _SPIN_READS if timeout_s is None else 0
         while flags[1] != want and spins:
             spins -= 1
-        data = os.read(self._r, 1 << 16)
-        while len(data) < 4 or len(data) < 4 + int.from_bytes(data[:4], sys.byteorder):
-            more = os.read(self._r, 1 << 16)
+        data, size = b"", 4
+        while len(data) < size:
+            if timeout_s is not None and not select.select([self._r], [], [], timeout_s)[0]:
+                raise SimulationError(f"the SUMO worker did not answer within {timeout_s:g} s")
+            more = os.read(self._r, max(size - len(data), 1 << 16))
             if not more:
                 raise SimulationError(self._gone())
             data += more
-        return data[4:].decode()
+            if len(data) >= 4:
+                size = 4 + int.from_bytes(data[:4], sys.byteorder)
+        self._replies = want
+        return data[4:size].decode()
 
     def _gone(self) -> str:
         try:
@@ -267,17 +308,17 @@ class SumoWorker:
         pending, self._pending = self._pending, ""
         reply = self._receive()
         if pending == "T":
-            self._last = reply
+            self._last, _, types = reply.rpartition(RS)
+            for line in filter(None, types.split("\n")):  # read at once: the worker sends a type once
+                type_id, vclass, length, width, height = line.split(US)
+                self._types[type_id] = (vclass, float(length), float(width), float(height))
 
     def run_bare(self, steps: int) -> None:
         self._call("B", str(steps))
 
     def results(self):
         """(own, rows, lights) of the last step, as ``_InProcess.results`` gives them."""
-        own, actors, lights, types = self._last.split(RS)
-        for line in filter(None, types.split("\n")):
-            type_id, vclass, length, width, height = line.split(US)
-            self._types[type_id] = (vclass, float(length), float(width), float(height))
+        own, actors, lights = self._last.split(RS)
         if own:
             z, lane, lane_pos = own.split(US)
             own = (float(z), lane, float(lane_pos))
@@ -293,22 +334,32 @@ class SumoWorker:
         return self._types[type_id]
 
     def close(self) -> None:
-        """Close SUMO and end the worker (killed if it does not answer); idempotent."""
+        """Close SUMO and end the worker, killed if it does not answer within 10 s; idempotent."""
         proc = self._proc
         if proc is None:
             return
         try:
-            if self._pending:  # a step still in flight (the route ended meanwhile): its reply first
-                self._pending = ""
-                self._read_reply()
-            if proc.poll() is None:
-                self._call("Q")
+            if not self._broken and proc.poll() is None:
+                if self._pending:  # a step still in flight (the route ended meanwhile): its reply first
+                    self._pending = ""
+                    self._exchange(self._read_reply, 10.0)
+                self._send("Q", ())
+                self._receive(10.0)
             proc.wait(timeout=10)
-        except (SimulationError, OSError, subprocess.TimeoutExpired):
+        except BaseException as exc:
             proc.kill()
             proc.wait()
+            if not isinstance(exc, Exception):  # KeyboardInterrupt: the worker is gone, go on with it
+                raise
         finally:
             self._proc = None
-            os.close(self._w)
-            os.close(self._r)
-            self._flags.close()
+            self._finalizer()
+
+
+def _kill(proc: subprocess.Popen, fds, flags: mmap.mmap) -> None:
+    if proc.poll() is None:
+        proc.kill()
+        proc.wait()
+    for fd in fds:
+        os.close(fd)
+    flags.close()
