@@ -5,7 +5,7 @@ One tick (DESIGN.md):
 2. render the sensors the agent declared; build the Observation;
 3. ``agent.run_step(obs) -> Control``;
 4. integrate the ego dynamics (stopped rigidly by solid contacts, see ``contact.py``) and
-   ``moveToXY`` the ego;
+   hand the ego's pose to SUMO (``moveToXY``, made with the step);
 5. start ``simulationStep``; while SUMO steps (in its worker process, ``sim/worker.py``) the
    monitor judges the snapshot of tick t and the callbacks run, as they read only that;
 6. wait for the step, whose results make the snapshot of tick t + 1.
