@@ -203,6 +203,19 @@ def test_a_failed_build_or_an_unusable_cache_falls_back_with_the_reason(monkeypa
     assert not list((tmp_path / "cache").glob("**/sumo-worker-*"))  # no half-built file left
 
 
+@needs_worker
+def test_a_deleted_executable_is_built_again(monkeypatch, tmp_path):
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    worker._find_or_build.cache_clear()
+    try:
+        exe = worker.worker_executable()
+        assert exe.is_relative_to(tmp_path)
+        exe.unlink()
+        assert worker.worker_executable() == exe and exe.exists()
+    finally:
+        worker._find_or_build.cache_clear()
+
+
 @needs_town05
 def test_sumo_eval_asked_for_a_worker_it_cannot_have_exits_2(monkeypatch, tmp_path, capsys):
     monkeypatch.setattr(os, "sched_getaffinity", lambda pid: {0})
