@@ -156,7 +156,8 @@ class _Lockstep(Callback):
 
 
 def _worker(kind: str, cfg_path: str, route_id: str | None, chunks: int, chunk: int, conn, poses=None) -> None:
-    """One configuration ('bare', 'ego', 'snapshot', 'expert' or 'sensors'), run ``chunk`` ticks per go."""
+    """One configuration ('bare', 'ego', 'snapshot', 'expert', 'expert-in-process' or 'sensors'), run
+    ``chunk`` ticks per go."""
     import cv2  # noqa: PLC0415 - the sensors' OpenCV calls on one core, as bench_sensors measures them
 
     cv2.setNumThreads(1)

@@ -20,9 +20,8 @@ import numpy as np
 
 def sumo_angle_to_yaw(angle_deg: float | np.ndarray) -> float | np.ndarray:
     """SUMO angle (degrees clockwise from north) -> yaw (radians CCW from east), in (-pi, pi]."""
-    if isinstance(angle_deg, (float, int)):  # the per-actor hot path: wrap_angle's arithmetic, inlined
-        yaw = (math.radians(90.0 - angle_deg) + math.pi) % (2.0 * math.pi) - math.pi
-        return math.pi if yaw == -math.pi else yaw
+    if isinstance(angle_deg, (float, int)):  # the per-actor hot path: plain math
+        return wrap_angle(math.radians(90.0 - angle_deg))
     return wrap_angle(np.deg2rad(90.0 - np.asarray(angle_deg, dtype=np.float64)))
 
 
