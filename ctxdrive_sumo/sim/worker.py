@@ -144,6 +144,11 @@ def resolve_process(requested: str, gui: bool) -> tuple[str, str]:
     return "worker", ""
 
 
+def _records(text: str) -> list[list[str]]:
+    """The fields of each line of a reply's section (see worker.cpp)."""
+    return [line.split(US) for line in text.split("\n") if line]
+
+
 def _number(v: float) -> str:
     return repr(float(v))  # the shortest string that reads back as the same double
 
@@ -264,18 +269,13 @@ class SumoWorker:
 
     def light_stops(self) -> list[tuple[str, list[tuple[float, float]]]]:
         out = []
-        for line in filter(None, self._call("L").split("\n")):
-            tls, *xy = line.split(US)
+        for tls, *xy in _records(self._call("L")):
             values = list(map(float, xy))
             out.append((tls, list(zip(values[::2], values[1::2]))))
         return out
 
     def vehicle_positions(self) -> list[tuple[str, float, float]]:
-        out = []
-        for line in filter(None, self._call("P").split("\n")):
-            vid, x, y = line.split(US)
-            out.append((vid, float(x), float(y)))
-        return out
+        return [(vid, float(x), float(y)) for vid, x, y in _records(self._call("P"))]
 
     def remove_vehicles(self, vids) -> None:
         if vids:
@@ -309,8 +309,7 @@ class SumoWorker:
         reply = self._receive()
         if pending == "T":
             self._last, _, types = reply.rpartition(RS)
-            for line in filter(None, types.split("\n")):  # read at once: the worker sends a type once
-                type_id, vclass, length, width, height = line.split(US)
+            for type_id, vclass, length, width, height in _records(types):  # now: the worker sends a type once
                 self._types[type_id] = (vclass, float(length), float(width), float(height))
 
     def run_bare(self, steps: int) -> None:
@@ -322,13 +321,10 @@ class SumoWorker:
         if own:
             z, lane, lane_pos = own.split(US)
             own = (float(z), lane, float(lane_pos))
-        rows = []
-        for line in filter(None, actors.split("\n")):
-            aid, type_id, lane, x, y, z, angle, speed, lane_pos, signals = line.split(US)
-            rows.append((aid, type_id, lane, float(x), float(y), float(z), float(angle), float(speed), float(lane_pos),
-                         int(signals) if signals else None))
-        tls = dict(line.split(US) for line in filter(None, lights.split("\n")))
-        return own or None, rows, tls
+        rows = [(aid, type_id, lane, float(x), float(y), float(z), float(angle), float(speed), float(lane_pos),
+                 int(signals) if signals else None)
+                for aid, type_id, lane, x, y, z, angle, speed, lane_pos, signals in _records(actors)]
+        return own or None, rows, dict(_records(lights))
 
     def type_info(self, type_id: str) -> tuple[str, float, float, float]:
         return self._types[type_id]
