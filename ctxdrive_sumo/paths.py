@@ -1,0 +1,73 @@
+"""Output paths checked before any work starts.
+
+A command that writes files calls these on each of its output paths right after parsing, so
+that a folder that cannot be created or written ends the command with one line naming the
+path and the reason (a :class:`~ctxdrive_sumo.errors.UserError`, exit code 2) instead of a
+traceback after minutes of driving. Writability is proved by creating and removing a temp
+file, not guessed from permission bits: the bits say nothing for root, nor for read-only
+or virtual file systems such as ``/proc``.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+
+from ctxdrive_sumo.errors import UserError
+
+
+def _reason(exc: OSError) -> str:
+    return exc.strerror or str(exc)
+
+
+def _dir_problem(path: Path, folder: str) -> str | None:
+    """Create ``path`` (parents too) when missing and probe it; the problem found, or None.
+
+    ``folder`` names the folder in the message ("the folder", "its folder X").
+    """
+    if path.exists() and not path.is_dir():
+        return f"cannot use {folder}: it is a file, not a folder"
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        return f"cannot create {folder}: {_reason(exc)}"
+    try:
+        fd, probe = tempfile.mkstemp(prefix=".write-probe-", dir=path)
+    except OSError as exc:
+        return f"cannot write into {folder}: {_reason(exc)}"
+    os.close(fd)
+    try:
+        os.unlink(probe)
+    except OSError as exc:
+        return f"cannot remove a file from {folder}: {_reason(exc)}"
+    return None
+
+
+def writable_dir(path: Path, option: str = "--out") -> Path:
+    """Create the folder ``path`` (parents too) if it is missing and prove it can be written into.
+
+    Returns ``path``. Raises :class:`UserError` ``"{option} {path}: cannot ...: {reason}"`` when the
+    folder cannot be created, is a file, or does not take a new file.
+    """
+    path = Path(path)
+    problem = _dir_problem(path, "the folder")
+    if problem:
+        raise UserError(f"{option} {path}: {problem}")
+    return path
+
+
+def writable_file_parent(path: Path, option: str) -> Path:
+    """Prove that the output file ``path`` can be written: its folder is created and probed as by
+    :func:`writable_dir`, and ``path`` itself must not be a folder.
+
+    Returns ``path``. Raises :class:`UserError` ``"{option} {path}: cannot ...: {reason}"``, naming
+    the file (the folder's problem is the reason).
+    """
+    path = Path(path)
+    if path.is_dir():
+        raise UserError(f"{option} {path}: cannot write the file: it is a folder")
+    problem = _dir_problem(path.parent, f"its folder {path.parent}")
+    if problem:
+        raise UserError(f"{option} {path}: {problem}")
+    return path
