@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
 from ctxdrive_sumo.cli.evaluate import main
@@ -75,3 +77,82 @@ def test_agent_problems(cfg, tmp_path, capsys):
 
 def test_resume_needs_out(cfg, capsys):
     assert "--resume needs --out" in run([cfg, "--resume"], capsys)
+
+
+# -- output paths that cannot be created or written ----------------------------------------
+# The tests run as root, for whom permission bits do not stop a write, so the unwritable
+# places are /proc (a virtual file system that takes no new entries) and a path under a file.
+def unwritable(tmp_path):
+    """Three output folders that cannot be used, and the file that one of them sits under."""
+    blocker = tmp_path / "blocker.txt"
+    blocker.write_text("kept\n")
+    return [Path("/proc/x"), Path("/proc"), blocker / "sub"], blocker
+
+
+@pytest.fixture()
+def marker_agent(tmp_path):
+    """An agent whose setup leaves a file, to show that no agent was set up and no route ran."""
+    plugin = tmp_path / "marker.py"
+    plugin.write_text("from pathlib import Path\nfrom ctxdrive_sumo.agents.expert import ExpertAgent\n\n"
+                      "class Marker(ExpertAgent):\n    def setup(self, c):\n"
+                      f"        Path({str(tmp_path / 'setup_ran')!r}).write_text('x')\n"
+                      "        super().setup(c)\n")
+    return f"{plugin}:Marker", tmp_path / "setup_ran"
+
+
+def test_eval_out_unwritable(cfg, tmp_path, marker_agent, capsys):
+    agent, setup_ran = marker_agent
+    folders, blocker = unwritable(tmp_path)
+    reasons = {}
+    for out in folders:
+        line = run([cfg, "--agent", agent, "--out", out], capsys)
+        assert line.startswith(f"sumo-eval: error: --out {out}: cannot "), line
+        reasons[out] = line.rsplit(": ", 1)[1]
+    assert reasons == {Path("/proc/x"): "No such file or directory", Path("/proc"): "No such file or directory",
+                       blocker / "sub": "Not a directory"}
+    assert "cannot use the folder: it is a file" in run([cfg, "--out", blocker], capsys)
+    assert blocker.read_text() == "kept\n" and not setup_ran.exists()
+
+
+def test_eval_default_reports_folder_unwritable(cfg, tmp_path, monkeypatch, capsys):
+    monkeypatch.chdir(tmp_path)
+    Path("reports").write_text("not a folder\n")
+    line = run([cfg.resolve()], capsys)
+    assert line.startswith("sumo-eval: error: --out reports/s_") and line.endswith("Not a directory"), line
+    assert Path("reports").read_text() == "not a folder\n"
+
+
+def test_view_outputs_unwritable(cfg, tmp_path, marker_agent, capsys):
+    from ctxdrive_sumo.cli.view import main as view
+    agent, setup_ran = marker_agent
+    folders, blocker = unwritable(tmp_path)
+    for folder in folders:
+        for flag, name in (("--out", "v.png"), ("--video", "v.mp4")):
+            assert view([str(cfg), "--agent", agent, flag, str(folder / name)]) == 2
+            err = capsys.readouterr().err.strip()
+            assert err.startswith(f"sumo-view: error: {flag} {folder / name}: cannot ") and "\n" not in err, err
+            assert f"its folder {folder}" in err, err
+    assert view([str(cfg), "--out", str(tmp_path)]) == 2
+    assert capsys.readouterr().err.strip().endswith(f"--out {tmp_path}: cannot write the file: it is a folder")
+    assert blocker.read_text() == "kept\n" and not setup_ran.exists()
+
+
+@pytest.mark.parametrize("command", [["build", "town05", "--parts", "routes"], ["make-routes", "town05"],
+                                     ["import-map", "missing.xodr"], ["import-routes", "r.xml", "--net", "n.xml"]])
+def test_scenario_outputs_unwritable(command, tmp_path, capsys):
+    from ctxdrive_sumo.cli.scenario_tool import main as sumo_scenario
+    folders, blocker = unwritable(tmp_path)
+    for folder in folders:
+        out = folder / "r.routes.xml" if command[0] == "import-routes" else folder
+        assert sumo_scenario([*command, "--out", str(out)]) == 2
+        err = capsys.readouterr().err.strip()
+        assert err.startswith(f"sumo-scenario: error: --out {out}: cannot ") and "\n" not in err, err
+    assert blocker.read_text() == "kept\n"
+
+
+def test_writable_dir_creates_parents_and_leaves_nothing(tmp_path):
+    from ctxdrive_sumo.paths import writable_dir, writable_file_parent
+    assert writable_dir(tmp_path / "a" / "b") == tmp_path / "a" / "b"
+    assert (tmp_path / "a" / "b").is_dir() and not any((tmp_path / "a" / "b").iterdir())
+    assert writable_file_parent(tmp_path / "c" / "x.png", "--out") == tmp_path / "c" / "x.png"
+    assert (tmp_path / "c").is_dir() and not any((tmp_path / "c").iterdir())

@@ -127,6 +127,7 @@ def default_out_dir(scenario_name: str) -> Path:
 def run(opts: EvalOptions) -> int:
     from ctxdrive_sumo.agents.loader import create_agent
     from ctxdrive_sumo.evaluation import evaluate
+    from ctxdrive_sumo.paths import writable_dir
     from ctxdrive_sumo.routes import plan_route
     from ctxdrive_sumo.scenario import load_scenario
     from ctxdrive_sumo.world.map import load_world
@@ -139,10 +140,10 @@ def run(opts: EvalOptions) -> int:
     if opts.check:
         return check_routes(scenario, world, specs)
     plans = [plan_route(world, spec) for spec in specs]  # a bad route fails before anything runs
+    out_dir = writable_dir(opts.out or default_out_dir(scenario.name), "--out")  # and so does a bad --out
     agent = create_agent(opts.agent, opts.agent_config)
     try:
-        records = evaluate(opts, scenario, world, plans, agent,
-                           out_dir=opts.out or default_out_dir(scenario.name))
+        records = evaluate(opts, scenario, world, plans, agent, out_dir=out_dir)
     finally:
         destroy = getattr(agent, "destroy", None)
         if destroy is not None:

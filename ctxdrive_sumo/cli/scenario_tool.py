@@ -20,6 +20,7 @@ import sys
 from pathlib import Path
 
 from ctxdrive_sumo.errors import UserError
+from ctxdrive_sumo.paths import writable_dir, writable_file_parent
 
 
 def _towns(names: list[str]) -> list:
@@ -39,8 +40,10 @@ def cmd_build(args: argparse.Namespace) -> int:
     unknown = set(parts) - set(PARTS)
     if unknown:
         raise UserError(f"unknown parts {sorted(unknown)}; known: {','.join(PARTS)}")
-    for cfg in _towns(args.towns):
-        build_town(cfg, Path(args.out), parts)
+    towns = _towns(args.towns)
+    out = writable_dir(Path(args.out), "--out")
+    for cfg in towns:
+        build_town(cfg, out, parts)
     return 0
 
 
@@ -48,8 +51,10 @@ def cmd_make_routes(args: argparse.Namespace) -> int:
     """Regenerate only the ego route sets and sumocfg files (network must exist)."""
     from ctxdrive_sumo.towns.build import build_town
 
-    for cfg in _towns(args.towns):
-        build_town(cfg, Path(args.out), ("routes", "cfg"))
+    towns = _towns(args.towns)
+    out = writable_dir(Path(args.out), "--out")
+    for cfg in towns:
+        build_town(cfg, out, ("routes", "cfg"))
     return 0
 
 
@@ -57,7 +62,8 @@ def cmd_import_map(args: argparse.Namespace) -> int:
     """CARLA OpenDRIVE map -> <name>.net.xml, traffic, <name>.sumocfg in --out."""
     from ctxdrive_sumo.carla_import import import_map
 
-    m = import_map(Path(args.xodr), Path(args.out), args.name, vehicles=args.vehicles, persons=args.persons,
+    out = writable_dir(Path(args.out), "--out")
+    m = import_map(Path(args.xodr), out, args.name, vehicles=args.vehicles, persons=args.persons,
                    seed=args.seed)
     print(f"wrote {m.net}, {m.vehicles.name}, {m.persons.name}, {m.sumocfg.name}\n"
           f"next: sumo-scenario import-routes ROUTES.xml --net {m.net} --out {m.sumocfg.with_suffix('')}.routes.xml")
@@ -68,7 +74,8 @@ def cmd_import_routes(args: argparse.Namespace) -> int:
     """Leaderboard route file (CARLA frame) -> sidecar (SUMO frame), ids and towns kept."""
     from ctxdrive_sumo.carla_import import import_routes
 
-    routes = import_routes(Path(args.routes), Path(args.net), Path(args.out), town=args.town)
+    routes = import_routes(Path(args.routes), Path(args.net), writable_file_parent(Path(args.out), "--out"),
+                           town=args.town)
     print(f"wrote {len(routes)} route(s) to {args.out}")
     return 0
 

@@ -50,6 +50,7 @@ def run(args) -> int:
     from ctxdrive_sumo.agents.loader import create_agent
     from ctxdrive_sumo.cli.evaluate import select_routes
     from ctxdrive_sumo.monitor import Monitor, protocol_config
+    from ctxdrive_sumo.paths import writable_file_parent
     from ctxdrive_sumo.routes import plan_route
     from ctxdrive_sumo.runner import EpisodeConfig, run_episode
     from ctxdrive_sumo.scenario import load_scenario
@@ -62,6 +63,10 @@ def run(args) -> int:
     spec = select_routes(specs, [args.route_id], scenario.routes_path)[0] if args.route_id else specs[0]
     world = load_world(scenario.net_path, scenario.additional_files)
     plan = plan_route(world, spec)
+    if args.video:
+        writable_file_parent(args.video, "--video")
+    else:
+        writable_file_parent(args.out, "--out")
     agent = create_agent(args.agent)
     seed = args.seed if args.seed is not None else scenario.seed
     monitor = Monitor(world, plan, protocol_config("leaderboard-1.0"), scenario.step_length_s)
