@@ -25,7 +25,7 @@ speed wanders by a third within a minute) hits both sides of every ratio.  Set-u
 start, map, sensors) is excluded on every side.  ``--repeats`` runs the whole thing again
 with fresh processes; the ratios printed are of the totals over all runs, with the range
 of the runs' own ratios.
-Targets: b / a >= 0.7 (issue 2), c / b >= 0.4 (issue 5).
+Targets: b / a >= 0.7, c / b >= 0.4.
 """
 
 from __future__ import annotations

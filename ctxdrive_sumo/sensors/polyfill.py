@@ -1,7 +1,7 @@
 """The cameras' painter: clip, project and fill every visible face of one camera in one compiled call.
 
 OpenCV fills one polygon per call, and a town frame has ~500 faces per three cameras:
-the call overhead, not the pixels, was most of the cost.  This kernel (numba, compiled
+the call overhead, not the pixels, would be most of the cost.  This kernel (numba, compiled
 once and cached on disk) takes the faces already sorted far to near and, per face:
 
 1. moves its vertices into the camera frame and clips them to ``z >= near``

@@ -309,7 +309,7 @@ class SumoWorker:
         reply = self._receive()
         if pending == "T":
             self._last, _, types = reply.rpartition(RS)
-            for type_id, vclass, length, width, height in _records(types):  # now: the worker sends a type once
+            for type_id, vclass, length, width, height in _records(types):  # types first seen this step; each is sent once
                 self._types[type_id] = (vclass, float(length), float(width), float(height))
 
     def run_bare(self, steps: int) -> None:
