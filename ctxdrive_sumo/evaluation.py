@@ -66,7 +66,9 @@ def evaluate(opts, scenario: Scenario, world: WorldMap, plans: Sequence[RoutePla
     make_sensors = None
     if sensor_names:
         from ctxdrive_sumo.sensors.suite import SensorSuite
-        make_sensors = lambda w: SensorSuite(w, sensor_names)  # noqa: E731
+        # An agent trained on another rig or resolution names it (Agent.sensor_config); else the defaults.
+        sensor_config = getattr(agent, "sensor_config", lambda: None)()
+        make_sensors = lambda w: SensorSuite(w, sensor_names, sensor_config)  # noqa: E731
 
     def finalize(route: RouteStart, outcome: RouteOutcome):
         extra = {"agent_time_s": outcome.agent_time_s}

@@ -4,6 +4,8 @@ A plug-in is a class with::
 
     setup(config_path)        once, before the first route (config_path may be None)
     sensors() -> list[str]    names of the sensors it wants; only those are rendered
+    sensor_config()           optional: the SensorConfig to render them with (rig, resolutions);
+                              absent or None: the defaults (a trained network names its own)
     set_route(route)          at the start of each route: the sparse plan (GPS + world + commands)
     run_step(obs) -> Control  every tick (20 Hz)
     destroy()                 once, at the end
@@ -124,6 +126,11 @@ class Agent:
     def sensors(self) -> list[str]:
         """Names of the sensors to render each tick (see ctxdrive_sumo.sensors)."""
         return []
+
+    def sensor_config(self):
+        """The ``SensorConfig`` the sensors are rendered with; None means the defaults.  A network
+        trained at other resolutions returns the one stored in its checkpoint."""
+        return None
 
     def set_route(self, route: AgentRoute) -> None:
         """Called at the start of every route."""

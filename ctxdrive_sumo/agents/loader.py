@@ -16,7 +16,7 @@ from ctxdrive_sumo.errors import AgentError
 
 BUILTIN_AGENTS = {
     "expert": "ctxdrive_sumo.agents.expert:ExpertAgent",
-    "policy": "policy.agent:PolicyAgent",
+    "policy": "ctxdrive_policy.agent:PolicyAgent",  # policy/ in the source tree
 }
 
 
@@ -48,9 +48,8 @@ def load_agent_class(spec: str) -> type:
         try:
             module = importlib.import_module(where)
         except ImportError as exc:
-            if spec == "policy" and getattr(exc, "name", "") in ("policy", "policy.agent"):
-                raise AgentError("agent 'policy': the paper's network (policy/) is not built yet; "
-                                 "use --agent expert or a plug-in") from None
+            if spec == "policy" and getattr(exc, "name", "") in ("torch", "torchvision", "ctxdrive_policy"):
+                raise AgentError("agent 'policy' needs torch: pip install -e \".[policy]\"") from None
             raise AgentError(f"agent {spec!r}: cannot import module {where!r}: {exc}") from None
     cls = getattr(module, cls_name, None)
     if not isinstance(cls, type):

@@ -61,6 +61,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--agent", default="expert",
                    help="expert | policy | path/to/file.py:ClassName | package.module:ClassName")
     p.add_argument("--agent-config", help="path handed to the agent's setup()")
+    p.add_argument("--checkpoint", help="the policy's checkpoint (shorthand for --agent-config, with "
+                                        "--agent policy)")
     p.add_argument("--protocol", default="leaderboard-1.0", choices=("leaderboard-1.0", "longest6"),
                    help="scoring protocol (longest6: stop-sign penalty 1.0)")
     p.add_argument("--resume", action="store_true", help="continue the run in --out; finished routes are kept")
@@ -81,9 +83,11 @@ def parse_options(argv: list[str] | None) -> EvalOptions:
         ids = tuple(parse_route_ids(a.route_ids)) if a.route_ids else None
     except ValueError as exc:
         raise UserError(f"--route-ids: {exc}") from None
+    if a.checkpoint is not None and a.agent_config is not None:
+        raise UserError("--checkpoint is shorthand for --agent-config: give one of them")
     return EvalOptions(scenario=a.scenario, routes=a.routes, route_ids=ids, repetitions=a.repetitions, seed=a.seed,
-                       out=a.out, agent=a.agent, agent_config=a.agent_config, protocol=a.protocol, resume=a.resume,
-                       gui=a.gui, check=a.check, video=a.video, quiet=a.quiet, sumo_process=a.sumo_process)
+                       out=a.out, agent=a.agent, agent_config=a.checkpoint or a.agent_config, protocol=a.protocol,
+                       resume=a.resume, gui=a.gui, check=a.check, video=a.video, quiet=a.quiet, sumo_process=a.sumo_process)
 
 
 def select_routes(specs, route_ids, source: Path):
