@@ -10,4 +10,4 @@ from ctxdrive_sumo.routes.gps import gps_to_world, world_to_gps
 from ctxdrive_sumo.routes.plan import RoadOption, RoutePlan, RouteSpec, SparsePlan
 from ctxdrive_sumo.routes.planner import plan_route
 
-__all__ = ["RoadOption", "RoutePlan", "RouteSpec", "SparsePlan", "plan_route", "gps_to_world", "world_to_gps"]
+__all__ = ["RoadOption", "RoutePlan", "RouteSpec", "SparsePlan", "gps_to_world", "plan_route", "world_to_gps"]

@@ -13,6 +13,7 @@ import numpy as np
 
 from ctxdrive_sumo.world.map import Link
 
+
 class RoadOption(IntEnum):
     """CARLA's navigation commands (agents/navigation/local_planner.py)."""
 
