@@ -15,7 +15,12 @@ The runner's side of resume::
 
 Without resume, pass no prior records: the files are then started afresh (as LB1
 truncates its checkpoint).  :func:`verify_run` is the acceptance check: it recomputes
-every DS and the global means from routes.csv alone.
+every DS, every success and the global means and intervals from routes.csv alone.
+
+A run folder written before the success / efficiency / comfort columns existed still
+resumes: its records get their success from the saved status and events, and their routes
+are run again for efficiency and comfort (``ResumeState.stale``), the old record staying in
+the files until the new one replaces it.
 """
 
 from __future__ import annotations
@@ -30,12 +35,17 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any, Iterable, Sequence
 
+import numpy as np
+
 from ctxdrive_sumo.errors import UserError
 from ctxdrive_sumo.hooks import Callback, RouteStart, RunInfo
 from ctxdrive_sumo.monitor.config import protocol_config
 from ctxdrive_sumo.monitor.events import LB1_KEYS, EventType
+from ctxdrive_sumo.monitor.metrics import DEFAULT_METRICS, route_success
 from ctxdrive_sumo.monitor.record import RouteRecord
-from ctxdrive_sumo.monitor.scoring import Summary, summarise, summary_rows
+from ctxdrive_sumo.monitor.scoring import (
+    CI_COLUMNS, UNAVAILABLE, Summary, defined_mean, summarise, summary_rows,
+)
 
 ROUTES_CSV, INFRACTIONS_CSV, SUMMARY_CSV, RESULTS_JSON = "routes.csv", "infractions.csv", "summary.csv", "results.json"
 
@@ -53,6 +63,8 @@ ROUTES_COLUMNS = (
     "driven_km", "sim_time_s", "wall_time_s", "seed", "agent",
     # beyond the issue's list: what recompute and readers need
     "index", "protocol", "outside_route_lanes_m", "dense_route_length_m", "timeout_s",
+    # the route metrics (monitor/metrics): success 0/1, efficiency_pct, comfort_pct (nan: undefined)
+    *DEFAULT_METRICS,
 )
 INFRACTIONS_COLUMNS = ("route_id", "repetition", "sim_time_s", "type", "penalty", "other_actor_id",
                        "other_actor_type", "x", "y", "message")
@@ -113,7 +125,10 @@ def route_row(r: RouteRecord) -> list[Any]:
         "outside_route_lanes_m": r.outside_lanes_m, "dense_route_length_m": r.dense_route_length_m,
         "timeout_s": r.timeout_s,
         **{col: counts[t] for col, t in COUNT_COLUMNS.items()},
+        **{name: r.metrics.get(name, float("nan")) for name in DEFAULT_METRICS},
     }
+    if math.isfinite(values["success"]):
+        values["success"] = int(values["success"])
     return [values[c] for c in ROUTES_COLUMNS]
 
 
@@ -164,6 +179,7 @@ def lb1_record(r: RouteRecord) -> dict[str, Any]:
                    "score_composed": r.driving_score},
         "meta": {"duration_system": r.wall_time_s, "duration_game": r.sim_time_s,
                  "route_length": r.route_length_m},
+        "metrics": {name: r.metrics.get(name) for name in DEFAULT_METRICS},
         "_ctxdrive": r.to_dict(),
     }
 
@@ -181,6 +197,11 @@ def lb1_global_record(s: Summary, records: Sequence[RouteRecord]) -> dict[str, A
         "scores_std_dev": {"score_route": std(s.route_completion[1]), "score_penalty": std(s.infraction_penalty[1]),
                            "score_composed": std(s.driving_score[1])},
         "meta": {"exceptions": failed, "driven_km": s.driven_km, "protocol": s.protocol},
+        "metrics": {"success_rate": s.success_rate_pct, "efficiency_mean": s.efficiency_pct[0],
+                    "comfort_mean": s.comfort_pct[0],
+                    "ci95": {name: (list(s.ci95[name]) if s.ci95 else UNAVAILABLE) for name, _ in CI_COLUMNS},
+                    "ci95_method": {"bootstrap": "percentile, repetitions resampled within each route",
+                                    "resamples": s.bootstrap.resamples, "seed": s.bootstrap.seed}},
     }
 
 
@@ -273,12 +294,18 @@ class ReportWriter(Callback):
 # -- resume -------------------------------------------------------------------------------------
 @dataclass(frozen=True)
 class ResumeState:
-    """What a resumed run finds: records of finished planned entries, and what is left to run."""
+    """What a resumed run finds: records of finished planned entries, and what is left to run.
+
+    ``stale`` are the entries whose saved record predates the efficiency / comfort metrics:
+    they are in ``records`` (success filled in from status and events, so the files keep them
+    until they are replaced) and in ``todo``, not in ``done``, so their routes run again.
+    """
 
     records: tuple[RouteRecord, ...]
     done: frozenset[tuple[str, int]]
     todo: tuple[tuple[str, int], ...]
     ignored: tuple[tuple[str, int], ...]  # saved records that are not in the plan
+    stale: tuple[tuple[str, int], ...] = ()
 
 
 def load_resume(run_dir: str | Path, planned: Sequence[tuple[str, int]], protocol: str | None = None) -> ResumeState:
@@ -302,12 +329,20 @@ def load_resume(run_dir: str | Path, planned: Sequence[tuple[str, int]], protoco
         other = sorted({r.protocol for r in records} - {protocol})
         if other:
             raise UserError(f"{path}: records were scored under {', '.join(other)}, not {protocol}")
-    by_key = {r.key: r for r in records}
+    by_key = {r.key: _with_success(r) for r in records}
     planned_set = set(planned)
     kept = tuple(by_key[k] for k in planned if k in by_key)
-    return ResumeState(records=kept, done=frozenset(r.key for r in kept),
-                       todo=tuple(k for k in planned if k not in by_key),
-                       ignored=tuple(k for k in by_key if k not in planned_set))
+    stale = tuple(r.key for r in kept if not set(DEFAULT_METRICS) <= set(r.metrics))
+    return ResumeState(records=kept, done=frozenset(r.key for r in kept) - set(stale),
+                       todo=tuple(k for k in planned if k not in by_key or k in stale),
+                       ignored=tuple(k for k in by_key if k not in planned_set), stale=stale)
+
+
+def _with_success(r: RouteRecord) -> RouteRecord:
+    """A record saved without the ``success`` metric gets it from its status and events (exact)."""
+    if "success" in r.metrics:
+        return r
+    return replace(r, metrics={**r.metrics, "success": route_success(r.status, r.events)})
 
 
 # -- independent recomputation (the acceptance check) --------------------------------------
@@ -319,6 +354,8 @@ class Recomputed:
     driving_score: tuple[float, ...]
     means: dict[str, float]
     rates_per_km: dict[str, float]
+    success: tuple[float, ...] | None = None  # None: routes.csv predates the metric columns
+    metrics: dict[str, float] | None = None  # summary.csv's success / efficiency / comfort / interval rows
 
 
 def recompute(run_dir: str | Path) -> Recomputed:
@@ -348,12 +385,54 @@ def recompute(run_dir: str | Path) -> Recomputed:
         total = int(json.loads(results.read_text(encoding="utf-8"))["_checkpoint"]["progress"][1])
     n = max(total, 1)
     km = max(float((df["route_completion"] / 100.0 * df["route_length_m"] / 1000.0).sum()), 0.001)
+    success, metrics = _recompute_metrics(run_dir, df, ds, ip, total) if "success" in df else (None, None)
     return Recomputed(
         infraction_penalty=tuple(ip.tolist()), driving_score=tuple(ds.tolist()),
         means={"driving_score_mean": float(ds.sum()) / n, "infraction_penalty_mean": float(ip.sum()) / n,
                "route_completion_mean": float(df["route_completion"].sum()) / n},
         rates_per_km={f"{COUNT_COLUMNS[c].value}_per_km": float(df[c].sum()) / km for c in COUNT_COLUMNS},
+        success=success, metrics=metrics,
     )
+
+
+def _recompute_metrics(run_dir: Path, df, ds, ip, total: int) -> tuple[tuple[float, ...], dict[str, float]]:
+    """Every row's success (Completed, every count 0 and no off-lane share) and the summary's metric rows.
+
+    The intervals are drawn again with the resamples and seed summary.csv names, from the
+    recomputed DS, IP and success and the RC of routes.csv.
+    """
+    from ctxdrive_sumo.monitor.metrics import BootstrapConfig, stratified_bootstrap_ci
+
+    clean = (df["status"] == "Completed") & (df["outside_route_lanes_pct"] == 0)
+    for col in COUNT_COLUMNS:
+        clean &= df[col] == 0
+    success = clean.astype(float)
+    summary = _read_summary(run_dir)
+    config = BootstrapConfig(resamples=int(summary.get("ci95_resamples", BootstrapConfig.resamples)),
+                             seed=int(summary.get("ci95_seed", BootstrapConfig.seed)))
+    out = {"success_count": float(success.sum()), "success_rate": 100.0 * float(success.sum()) / total
+           if total else float("nan")}
+    for name in ("efficiency", "comfort"):
+        mean, count = defined_mean(df[f"{name}_pct"].astype(float).tolist())
+        out.update({f"{name}_mean": mean, f"{name}_entries": float(count)})
+    ci = None
+    if len(df) == total and total:
+        values = np.column_stack([ds, df["route_completion"], ip, 100.0 * success]).astype(np.float64)
+        ci = stratified_bootstrap_ci(values, df["route_id"].astype(str).tolist(), config)
+    for i, (name, _) in enumerate(CI_COLUMNS):
+        lo, hi = (float(ci[i, 0]), float(ci[i, 1])) if ci is not None else (float("nan"), float("nan"))
+        out.update({f"{name}_ci95_low": lo, f"{name}_ci95_high": hi})
+    return tuple(success.tolist()), out
+
+
+def _read_summary(run_dir: Path) -> dict[str, float]:
+    """summary.csv as name -> value; an unavailable value ('n/a') is NaN."""
+    return {row["name"]: float("nan") if row["value"] == UNAVAILABLE else float(row["value"])
+            for row in _read_csv(run_dir / SUMMARY_CSV)}
+
+
+def _differ(a: float, b: float, tol: float) -> bool:
+    return math.isnan(a) != math.isnan(b) or abs(a - b) > tol
 
 
 def verify_run(run_dir: str | Path, tol: float = 1e-6) -> Recomputed:
@@ -361,15 +440,18 @@ def verify_run(run_dir: str | Path, tol: float = 1e-6) -> Recomputed:
     run_dir = Path(run_dir)
     got = recompute(run_dir)
     rows = read_routes_csv(run_dir / ROUTES_CSV)
-    summary = {row["name"]: float(row["value"]) for row in _read_csv(run_dir / SUMMARY_CSV)}
+    summary = _read_summary(run_dir)
     bad = []
-    for row, ip, ds in zip(rows, got.infraction_penalty, got.driving_score):
+    for i, (row, ip, ds) in enumerate(zip(rows, got.infraction_penalty, got.driving_score)):
         if abs(row["infraction_penalty"] - ip) > tol or abs(row["driving_score"] - ds) > tol:
             bad.append(f"route {row['route_id']} rep {row['repetition']}: IP {row['infraction_penalty']} vs {ip}, "
                        f"DS {row['driving_score']} vs {ds}")
-    for name, value in {**got.means, **got.rates_per_km}.items():
-        if abs(summary[name] - value) > tol:
-            bad.append(f"summary {name}: {summary[name]} vs {value}")
+        if got.success is not None and _differ(row["success"], got.success[i], tol):
+            bad.append(f"route {row['route_id']} rep {row['repetition']}: success {row['success']} vs "
+                       f"{got.success[i]}")
+    for name, value in {**got.means, **got.rates_per_km, **(got.metrics or {})}.items():
+        if name not in summary or _differ(summary[name], value, tol):
+            bad.append(f"summary {name}: {summary.get(name, 'missing')} vs {value}")
     if bad:
         raise ValueError(f"{run_dir}: reports disagree with the recomputation: " + "; ".join(bad))
     return got

@@ -112,7 +112,8 @@ def test_infractions_and_summary_csv(tmp_path, world, plans):
     car = next(r for r in rows if r["type"] == "collisions_vehicle")
     assert (car["other_actor_id"], float(car["penalty"])) == ("car9", 0.6) and float(car["x"]) > 50
     with open(tmp_path / SUMMARY_CSV, newline="") as f:
-        summary = {r["name"]: (r["unit"], float(r["value"])) for r in csv.DictReader(f)}
+        summary = {r["name"]: (r["unit"], float("nan") if r["value"] == "n/a" else float(r["value"]))
+                   for r in csv.DictReader(f)}
     ds = [r.driving_score for r in writer.records]
     assert summary["driving_score_mean"][1] == pytest.approx(sum(ds) / 3)
     assert summary["collisions_vehicle_count"][1] == 1 and summary["collisions_vehicle_per_km"][0] == "1/km"
@@ -153,7 +154,7 @@ def test_killed_run_resumes_without_duplicates(tmp_path, world, plans):
     planned = [("1", 0), ("2", 0), ("3", 0)]
     state = load_resume(tmp_path, planned, protocol="leaderboard-1.0")
     assert state.done == {("1", 0)} and state.todo == (("2", 0), ("3", 0)) and state.ignored == ()
-    assert state.records[0].to_dict() == writer.records[0].to_dict()  # lossless reload
+    assert repr(state.records[0].to_dict()) == repr(writer.records[0].to_dict())  # lossless reload (NaN too)
 
     writer2 = ReportWriter(tmp_path, prior_records=state.records)
     writer2.on_run_start(run)

@@ -57,25 +57,53 @@ class ProgressCallback(Callback):
         self.stream.flush()
 
 
+def _pct(value: float, width: int) -> str:
+    return f"{value:{width}.1f}" if value == value else f"{'n/a':>{width}}"  # NaN: undefined
+
+
 def results_table(records: Sequence) -> str:
-    """A plain-text table of per-route results (what sumo-eval prints at the end)."""
-    from ctxdrive_sumo.monitor import EventType
+    """A plain-text table of per-route results (what sumo-eval prints at the end).
+
+    Per route: status, DS, RC, IP, success (ok), efficiency and comfort in %, the infractions;
+    then the means (success as a rate) and the 95 % bootstrap intervals of DS, RC, IP and
+    success rate, or why they are unavailable.
+    """
+    from ctxdrive_sumo.monitor import EventType, summarise
+    from ctxdrive_sumo.monitor.scoring import record_success
 
     labels = ((EventType.COLLISION_PEDESTRIAN, "ped"), (EventType.COLLISION_VEHICLE, "veh"),
               (EventType.COLLISION_LAYOUT, "layout"), (EventType.RED_LIGHT, "red"), (EventType.STOP_SIGN, "stop"))
-    header = f"{'route':>8} {'rep':>3}  {'status':<40} {'DS':>6} {'RC':>6} {'IP':>5}  infractions"
+    header = (f"{'route':>8} {'rep':>3}  {'status':<40} {'DS':>6} {'RC':>6} {'IP':>5} {'ok':>5} {'eff%':>6} "
+              f"{'comf%':>6}  infractions")
     lines = [header, "-" * len(header)]
     for r in records:
         counts = r.counts
         items = [f"{label} {counts[t]}" for t, label in labels if counts[t]]
         if r.outside_lanes_pct > 0:
             items.append(f"off-lane {r.outside_lanes_pct:.1f}%")
+        ok = "yes" if record_success(r) else "no"
         lines.append(f"{r.route_id:>8} {r.repetition:>3}  {r.status:<40} {r.driving_score:6.2f} "
-                     f"{r.route_completion_pct:6.2f} {r.infraction_penalty:5.3f}  {', '.join(items) or '-'}")
+                     f"{r.route_completion_pct:6.2f} {r.infraction_penalty:5.3f} {ok:>5} "
+                     f"{_pct(r.metrics.get('efficiency_pct', float('nan')), 6)} "
+                     f"{_pct(r.metrics.get('comfort_pct', float('nan')), 6)}  {', '.join(items) or '-'}")
     if records:
-        n = len(records)
-        mean = lambda attr: sum(getattr(r, attr) for r in records) / n  # noqa: E731
+        s = summarise(records)
         lines.append("-" * len(header))
-        lines.append(f"{'mean':>8} {'':>3}  {f'{n} route(s)':<40} {mean('driving_score'):6.2f} "
-                     f"{mean('route_completion_pct'):6.2f} {mean('infraction_penalty'):5.3f}")
+        lines.append(f"{'mean':>8} {'':>3}  {f'{len(records)} route(s)':<40} {s.driving_score[0]:6.2f} "
+                     f"{s.route_completion[0]:6.2f} {s.infraction_penalty[0]:5.3f} {s.success_rate_pct:4.0f}% "
+                     f"{_pct(s.efficiency_pct[0], 6)} {_pct(s.comfort_pct[0], 6)}")
+        lines.append(confidence_line(s))
     return "\n".join(lines)
+
+
+def confidence_line(s) -> str:
+    """The 95 % intervals of a :class:`~ctxdrive_sumo.monitor.Summary`, or why there are none."""
+    if s.ci95 is None:
+        return "95% CI: n/a (needs every route run at least twice: --repetitions 2 or more)"
+    ci = s.ci95
+    parts = [f"DS [{ci['driving_score'][0]:.2f}, {ci['driving_score'][1]:.2f}]",
+             f"RC [{ci['route_completion'][0]:.2f}, {ci['route_completion'][1]:.2f}]",
+             f"IP [{ci['infraction_penalty'][0]:.3f}, {ci['infraction_penalty'][1]:.3f}]",
+             f"success [{ci['success_rate'][0]:.0f}, {ci['success_rate'][1]:.0f}]%"]
+    return (f"95% CI ({s.bootstrap.resamples} bootstrap draws of each route's repetitions, seed "
+            f"{s.bootstrap.seed}): " + "  ".join(parts))

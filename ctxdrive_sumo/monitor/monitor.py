@@ -13,6 +13,7 @@ from ctxdrive_sumo.monitor.criteria import DEFAULT_CRITERIA, Criterion, RouteCon
 from ctxdrive_sumo.monitor.criteria.outside_lanes import OutsideRouteLanes
 from ctxdrive_sumo.monitor.criteria.route import RouteCompletion, RouteTimeout
 from ctxdrive_sumo.monitor.events import Event
+from ctxdrive_sumo.monitor.metrics import DEFAULT_METRICS, Metric, MetricConfig, build_metrics
 from ctxdrive_sumo.monitor.record import RouteRecord
 from ctxdrive_sumo.monitor.scoring import driving_score, infraction_penalty, route_status
 from ctxdrive_sumo.routes import RoutePlan
@@ -47,9 +48,13 @@ class Monitor:
     """Judges one route (see the package docstring for the runner's protocol)."""
 
     def __init__(self, world: WorldMap, plan: RoutePlan, protocol_config: ProtocolConfig, step_length_s: float,
-                 criteria: Sequence[str] = DEFAULT_CRITERIA):
+                 criteria: Sequence[str] = DEFAULT_CRITERIA, metrics: Sequence[str] = DEFAULT_METRICS,
+                 metric_config: MetricConfig = MetricConfig()):
         self.ctx = RouteContext.build(world, plan, protocol_config, step_length_s)
         self.criteria = build_criteria(criteria, self.ctx)
+        #: the route metrics (success, efficiency, comfort), observed after the criteria every tick
+        self.metrics = build_metrics(metrics, self.ctx, metric_config)
+        self._observers = tuple(m for m in self.metrics if type(m).update is not Metric.update)
         found = [c for c in self.criteria if isinstance(c, RouteCompletion)]
         if not found:
             raise ValueError("the criteria must include 'route_completion'")
@@ -82,6 +87,9 @@ class Monitor:
         for criterion in self.criteria:
             new.extend(criterion.update(snapshot))
         self.events.extend(new)
+        pct = self._completion.pct
+        for metric in self._observers:
+            metric.update(snapshot, pct)
         self._last = snapshot
         self._ticks += 1
         self.done = any(c.ends_route for c in self._enders)
@@ -107,16 +115,25 @@ class Monitor:
         events = tuple(self.events)
         rc = self._completion.pct
         ip = infraction_penalty(events)
+        status = route_status(self._completion.completed, events, status_override)
         outside = next((c for c in self.criteria if isinstance(c, OutsideRouteLanes)), None)
         timeout = next((c for c in self.criteria if isinstance(c, RouteTimeout)), None)
         plan = self.ctx.plan
         return RouteRecord(
             route_id=plan.route_id, town=plan.town,
-            status=route_status(self._completion.completed, events, status_override),
+            status=status,
             route_completion_pct=rc, infraction_penalty=ip, driving_score=driving_score(rc, ip), events=events,
             protocol=self.ctx.config.name, route_length_m=polyline_length_m(plan.keypoints) or plan.length_m,
             dense_route_length_m=plan.length_m,
             timeout_s=float(timeout.timeout_s) if timeout else self.timeout_s,
             sim_time_s=round(last.time_s, 9) if last is not None else 0.0, ticks=self._ticks,
             outside_lanes_m=outside.wrong_m if outside else 0.0, outside_lanes_pct=outside.pct if outside else 0.0,
+            metrics={m.name: m.value(status, events, rc) for m in self.metrics},
         )
+
+    def metric(self, name: str) -> Metric:
+        """The route metric called ``name`` (KeyError if this monitor does not compute it)."""
+        for m in self.metrics:
+            if m.name == name:
+                return m
+        raise KeyError(name)

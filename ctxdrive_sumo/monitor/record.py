@@ -46,6 +46,8 @@ class RouteRecord:
         timeout_s: the route's time budget.  sim_time_s: simulated seconds driven.  ticks: snapshots judged.
         outside_lanes_m / outside_lanes_pct: off-lane distance and its share of the driven route.
         town, repetition, index, scenario, seed, agent, wall_time_s: run-level fields (runner).
+        metrics: route metric name -> value (``success`` 0/1, ``efficiency_pct``, ``comfort_pct``; NaN
+            where undefined, see ``monitor/metrics``).  A record saved before a metric existed lacks it.
     """
 
     route_id: str
@@ -69,11 +71,14 @@ class RouteRecord:
     seed: int | None = None
     agent: str = ""
     wall_time_s: float = float("nan")
+    metrics: Mapping[str, float] = field(default_factory=dict)
     extra: Mapping[str, Any] = field(default_factory=dict)
 
     def __post_init__(self):
         check_status(self.status)
         object.__setattr__(self, "events", tuple(self.events))
+        object.__setattr__(self, "metrics", {str(k): float("nan") if v is None else float(v)
+                                             for k, v in self.metrics.items()})
         if not 0.0 <= self.route_completion_pct <= 100.0:
             raise ValueError(f"route_completion_pct must lie in [0, 100], got {self.route_completion_pct!r}")
         if not 0.0 <= self.infraction_penalty <= 1.0:
@@ -107,8 +112,10 @@ class RouteRecord:
 
     # -- lossless JSON form ------------------------------------------------------------
     def to_dict(self) -> dict[str, Any]:
-        d = {f.name: getattr(self, f.name) for f in dataclasses.fields(self) if f.name not in ("events", "extra")}
+        d = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)
+             if f.name not in ("events", "metrics", "extra")}
         d["events"] = [event_to_dict(e) for e in self.events]
+        d["metrics"] = dict(self.metrics)
         d["extra"] = dict(self.extra)
         return d
 
