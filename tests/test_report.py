@@ -230,3 +230,75 @@ def test_nan_wall_time_is_strict_json(tmp_path, world, plans):
     assert "NaN," not in text.replace('"NaN"', "")
     back = load_resume(tmp_path, [("1", 0)]).records[0]
     assert math.isnan(back.wall_time_s) and back.seed is None and back.events == record.events
+
+
+# -- the metric columns: written, verified, and an old run folder without them ----------------
+METRIC_COLUMNS = ("success", "efficiency_pct", "comfort_pct")
+
+
+def strip_metrics(run_dir: Path) -> None:
+    """Make ``run_dir`` look like a folder written before the metric columns and rows existed."""
+    import csv
+    with open(run_dir / ROUTES_CSV, newline="") as f:
+        rows = list(csv.DictReader(f))
+    keep = [c for c in ROUTES_COLUMNS if c not in METRIC_COLUMNS]
+    (run_dir / ROUTES_CSV).write_text(",".join(keep) + "\n" + "".join(
+        ",".join(row[c] for c in keep) + "\n" for row in rows))
+    lines = (run_dir / SUMMARY_CSV).read_text().splitlines()
+    cut = next(i for i, line in enumerate(lines) if line.startswith("success_count,"))
+    (run_dir / SUMMARY_CSV).write_text("\n".join(lines[:cut]) + "\n")
+    doc = json.loads((run_dir / RESULTS_JSON).read_text())
+    for item in doc["_checkpoint"]["records"]:
+        del item["metrics"], item["_ctxdrive"]["metrics"]
+    del doc["_checkpoint"]["global_record"]["metrics"]
+    (run_dir / RESULTS_JSON).write_text(json.dumps(doc))
+
+
+def test_metric_columns_are_written_and_verified(tmp_path, world, plans):
+    writer = full_run(tmp_path, world, plans)
+    rows = read_routes_csv(tmp_path / ROUTES_CSV)
+    assert [r["success"] for r in rows] == [1.0, 0.0, 0.0] and rows[0]["comfort_pct"] == 100.0
+    assert all(math.isnan(r["efficiency_pct"]) for r in rows)  # no moving traffic anywhere
+    got = verify_run(tmp_path)
+    assert got.success == (1.0, 0.0, 0.0) and got.metrics["success_rate"] == pytest.approx(100.0 / 3)
+    assert math.isnan(got.metrics["driving_score_ci95_low"])  # one repetition: n/a
+    summary = (tmp_path / SUMMARY_CSV).read_text()
+    assert "driving_score_ci95_low,score 0-100,n/a" in summary and "success_rate,% of entries,33.3" in summary
+    doc = json.loads((tmp_path / RESULTS_JSON).read_text())
+    assert doc["_checkpoint"]["records"][0]["metrics"]["success"] == 1.0
+    assert doc["_checkpoint"]["global_record"]["metrics"]["ci95"]["driving_score"] == "n/a"
+    assert writer.records[1].metrics["success"] == 0.0
+
+
+def test_verify_run_catches_a_tampered_success(tmp_path, world, plans):
+    full_run(tmp_path, world, plans)
+    text = (tmp_path / ROUTES_CSV).read_text().splitlines()
+    cells = text[2].split(",")
+    cells[ROUTES_COLUMNS.index("success")] = "1"
+    text[2] = ",".join(cells)
+    (tmp_path / ROUTES_CSV).write_text("\n".join(text) + "\n")
+    with pytest.raises(ValueError, match="route 2 rep 0: success 1.0 vs 0.0"):
+        verify_run(tmp_path)
+
+
+def test_an_old_run_folder_verifies_and_resumes_by_running_its_routes_again(tmp_path, world, plans):
+    full_run(tmp_path, world, plans)
+    strip_metrics(tmp_path)
+    got = verify_run(tmp_path)  # the Leaderboard columns still check out
+    assert got.success is None and got.metrics is None
+    planned = [("1", 0), ("2", 0), ("3", 0)]
+    state = load_resume(tmp_path, planned, protocol="leaderboard-1.0")
+    assert state.stale == tuple(planned) and state.todo == tuple(planned) and state.done == frozenset()
+    assert [r.metrics for r in state.records] == [{"success": 1.0}, {"success": 0.0}, {"success": 0.0}]
+    # the resumed run keeps the old records in the files until each route has run again
+    run = run_info(tmp_path)
+    writer = ReportWriter(tmp_path, prior_records=state.records)
+    writer.on_run_start(run)
+    start = route_start(run, plans, world, "1")
+    writer.on_route_end(start, drive_route(world, plans["1"], "clean").with_run_info(start, 1.0))
+    rows = read_routes_csv(tmp_path / ROUTES_CSV)
+    assert [r["route_id"] for r in rows] == ["1", "2", "3"] and [r["success"] for r in rows] == [1.0, 0.0, 0.0]
+    assert rows[0]["comfort_pct"] == 100.0 and math.isnan(rows[1]["comfort_pct"])
+    verify_run(tmp_path)
+    again = load_resume(tmp_path, planned)
+    assert again.done == {("1", 0)} and again.stale == (("2", 0), ("3", 0))

@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
+import numpy as np
 import pytest
 
 from ctxdrive_sumo.monitor import EventType, RouteRecord, protocol_config, summarise
 from ctxdrive_sumo.monitor.events import Event, penalty_factor
+from ctxdrive_sumo.monitor.metrics import BootstrapConfig, stratified_bootstrap_ci
 from ctxdrive_sumo.monitor.scoring import driving_score, infraction_penalty, summary_rows
 
 LB = protocol_config("leaderboard-1.0")
@@ -98,3 +101,52 @@ def test_record_rejects_bad_values():
         RouteRecord(route_id="1", status="Crashed", route_completion_pct=0.0, infraction_penalty=1.0,
                     driving_score=0.0, events=(), protocol="leaderboard-1.0", route_length_m=1.0,
                     dense_route_length_m=1.0, timeout_s=5.0, sim_time_s=0.0, ticks=0)
+
+
+# -- success rate, efficiency / comfort means, bootstrap intervals --------------------------
+def metric_rec(rid, rc, rep, status="Completed", events=(), eff=float("nan"), comfort=100.0):
+    r = rec(rid, rc, events, rep=rep, status=status)
+    success = 1.0 if status == "Completed" and not events else 0.0
+    return dataclasses.replace(r, metrics={"success": success, "efficiency_pct": eff, "comfort_pct": comfort})
+
+
+def test_identical_repetitions_give_a_zero_width_interval():
+    records = [metric_rec(rid, rc, rep, status="Completed" if rc == 100.0 else "Failed")
+               for rep in range(3) for rid, rc in (("1", 100.0), ("2", 50.0), ("3", 20.0))]
+    s = summarise(records)
+    assert s.success_rate_pct == pytest.approx(100.0 / 3) and s.success_count == 3
+    for name, (lo, hi) in s.ci95.items():
+        mean = {"driving_score": s.driving_score[0], "route_completion": s.route_completion[0],
+                "infraction_penalty": s.infraction_penalty[0], "success_rate": s.success_rate_pct}[name]
+        assert lo == hi == pytest.approx(mean, abs=1e-12)
+
+
+def test_two_repetitions_0_and_100_span_the_whole_range_and_the_draw_is_fixed():
+    # means of a resample are 0, 50, 100 with probabilities 1/4, 1/2, 1/4: percentiles 2.5 / 97.5 -> 0 / 100
+    records = [metric_rec("1", 0.0, 0, status="Failed"), metric_rec("1", 100.0, 1)]
+    s = summarise(records)
+    assert s.ci95["driving_score"] == (0.0, 100.0) and s.ci95["success_rate"] == (0.0, 100.0)
+    assert summarise(records).ci95 == s.ci95
+    values = np.array([[0.0], [100.0]])
+    lo_hi = stratified_bootstrap_ci(values, ["a", "a"], BootstrapConfig(resamples=5000, seed=3))
+    assert lo_hi.tolist() == [[0.0, 100.0]]
+
+
+def test_interval_is_unavailable_with_one_repetition_or_missing_entries():
+    one_rep = [metric_rec(rid, 100.0, 0) for rid in "123"]
+    s = summarise(one_rep)
+    assert s.ci95 is None
+    rows = {name: value for name, _, value in summary_rows(s)}
+    assert rows["driving_score_ci95_low"] == "n/a" and rows["success_rate_ci95_high"] == "n/a"
+    assert rows["driving_score_mean"] == 100.0 and rows["success_rate"] == 100.0
+    assert rows["efficiency_mean"] == "n/a" and rows["efficiency_entries"] == 0.0  # no traffic anywhere
+    two_reps = [metric_rec("1", 100.0, 0), metric_rec("1", 90.0, 1, status="Failed")]
+    assert summarise(two_reps).ci95 is not None and summarise(two_reps, total_entries=3).ci95 is None
+
+
+def test_efficiency_and_comfort_means_skip_undefined_entries():
+    records = [metric_rec("1", 100.0, 0, eff=120.0, comfort=90.0), metric_rec("2", 100.0, 0, eff=float("nan")),
+               metric_rec("3", 100.0, 0, eff=80.0, comfort=float("nan"))]
+    s = summarise(records, total_entries=4)
+    assert s.efficiency_pct == (100.0, 2) and s.comfort_pct == (95.0, 2)
+    assert s.success_rate_pct == 75.0  # the missing entry is not a success
