@@ -80,7 +80,8 @@ def evaluate(opts, scenario: Scenario, world: WorldMap, plans: Sequence[RoutePla
                      make_monitor=lambda w, plan: Monitor(w, plan, protocol, scenario.step_length_s),
                      make_sensors=make_sensors, callbacks=callbacks,
                      config=EpisodeConfig(gui=opts.gui, sumo_process=process), done=done, finalize=finalize)
-    records = sorted([*previous, *new], key=lambda r: r.index)
+    # a route run again (a stale record of an old run folder) replaces its previous record
+    records = sorted({r.key: r for r in [*previous, *new]}.values(), key=lambda r: r.index)
     if not opts.quiet:
         print(results_table(records))
         print(f"reports: {run.out_dir}", file=sys.stderr)

@@ -302,3 +302,22 @@ def test_an_old_run_folder_verifies_and_resumes_by_running_its_routes_again(tmp_
     verify_run(tmp_path)
     again = load_resume(tmp_path, planned)
     assert again.done == {("1", 0)} and again.stale == (("2", 0), ("3", 0))
+
+
+def test_sumo_eval_resume_of_an_old_run_folder_runs_its_routes_again(tmp_path, straight_net):
+    from ctxdrive_sumo.cli.evaluate import main
+    from tests import nets
+
+    cfg = nets.write_scenario(tmp_path, "old", straight_net, {"1": [(10, LANE_Y, 0), (150, LANE_Y, 0)]})
+    out = tmp_path / "run"
+    args = [str(cfg), "--out", str(out), "-q", "--repetitions", "2", "--sumo-process", "in-process"]
+    assert main(args) == 0
+    before = read_routes_csv(out / ROUTES_CSV)
+    strip_metrics(out)
+    assert main(args + ["--resume"]) == 0
+    after = read_routes_csv(out / ROUTES_CSV)
+    assert [(r["route_id"], r["repetition"]) for r in after] == [("1", 0), ("1", 1)]
+    for old, new in zip(before, after):  # deterministic: the routes run again score the same
+        assert {k: new[k] for k in ROUTES_COLUMNS if k != "wall_time_s"} == pytest.approx(
+            {k: old[k] for k in ROUTES_COLUMNS if k != "wall_time_s"}, nan_ok=True)
+    verify_run(out)
