@@ -25,6 +25,28 @@ def _agent_label(spec: str) -> str:
     return spec if ":" not in spec else spec.rsplit(":", 1)[1] + " (" + Path(spec.rsplit(":", 1)[0]).name + ")"
 
 
+def choose_sumo_process(requested: str, gui: bool, quiet: bool, prog: str) -> str:
+    """Where SUMO runs (``SessionConfig.sumo_process``) for ``--sumo-process requested``: a worker
+    that cannot run when asked for is a UserError; the in-process fallback of ``auto`` is said on
+    stderr unless ``quiet``."""
+    try:
+        process, why = resolve_process(requested, gui)
+    except WorkerUnavailable as exc:
+        raise UserError(f"--sumo-process worker: the SUMO worker cannot run here: {exc}") from None
+    if why and not quiet:
+        print(f"{prog}: SUMO runs in this process, slower ({why}); see the README, "
+              f"'SUMO in a worker process'", file=sys.stderr)
+    return process
+
+
+def finalize_record(route: RouteStart, outcome: RouteOutcome):
+    """The route's record with the run-level columns (wall time, agent time, the crash's error)."""
+    extra = {"agent_time_s": outcome.agent_time_s}
+    if outcome.error:
+        extra["error"] = outcome.error
+    return outcome.record.with_run_info(route, wall_time_s=outcome.wall_time_s, **extra)
+
+
 def evaluate(opts, scenario: Scenario, world: WorldMap, plans: Sequence[RoutePlan], agent, out_dir: Path,
              extra_callbacks: Sequence[Callback] = ()) -> list:
     """Run ``agent`` on the planned routes and write the reports into ``out_dir``; returns all records.
@@ -34,13 +56,7 @@ def evaluate(opts, scenario: Scenario, world: WorldMap, plans: Sequence[RoutePla
     from ctxdrive_sumo.cli.progress import ProgressCallback, results_table
     from ctxdrive_sumo.report import RESULTS_JSON, ReportWriter, load_resume
 
-    try:
-        process, why = resolve_process(opts.sumo_process, opts.gui)
-    except WorkerUnavailable as exc:
-        raise UserError(f"--sumo-process worker: the SUMO worker cannot run here: {exc}") from None
-    if why and not opts.quiet:
-        print(f"sumo-eval: SUMO runs in this process, slower ({why}); see the README, "
-              f"'SUMO in a worker process'", file=sys.stderr)
+    process = choose_sumo_process(opts.sumo_process, opts.gui, opts.quiet, "sumo-eval")
     protocol = protocol_config(opts.protocol)
     seed = opts.seed if opts.seed is not None else scenario.seed
     run = RunInfo(scenario=scenario.name, scenario_path=scenario.cfg_path, out_dir=Path(out_dir),
@@ -70,16 +86,10 @@ def evaluate(opts, scenario: Scenario, world: WorldMap, plans: Sequence[RoutePla
         sensor_config = getattr(agent, "sensor_config", lambda: None)()
         make_sensors = lambda w: SensorSuite(w, sensor_names, sensor_config)  # noqa: E731
 
-    def finalize(route: RouteStart, outcome: RouteOutcome):
-        extra = {"agent_time_s": outcome.agent_time_s}
-        if outcome.error:
-            extra["error"] = outcome.error
-        return outcome.record.with_run_info(route, wall_time_s=outcome.wall_time_s, **extra)
-
     new = run_routes(run, scenario, world, plans, agent,
                      make_monitor=lambda w, plan: Monitor(w, plan, protocol, scenario.step_length_s),
                      make_sensors=make_sensors, callbacks=callbacks,
-                     config=EpisodeConfig(gui=opts.gui, sumo_process=process), done=done, finalize=finalize)
+                     config=EpisodeConfig(gui=opts.gui, sumo_process=process), done=done, finalize=finalize_record)
     # a route run again (a stale record of an old run folder) replaces its previous record
     records = sorted({r.key: r for r in [*previous, *new]}.values(), key=lambda r: r.index)
     if not opts.quiet:

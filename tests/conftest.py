@@ -59,3 +59,20 @@ def cross(cross_net):
 @pytest.fixture(scope="session")
 def grid(grid_net):
     return load_world(grid_net)
+
+
+# A small training data set (issue 16): three short expert routes of two towns, collected once
+# per session with sumo-collect's defaults (2 Hz, horizon 4, seed from the scenario).
+SMALL_DATASET_ROUTES = (("town01_train_tiny", ("1", "4")), ("town02_train_tiny", ("0",)))
+
+
+@pytest.fixture(scope="session")
+def small_dataset(tmp_path_factory) -> Path:
+    """A sumo-collect data folder: town01_train_tiny routes 1 and 4 and town02_train_tiny route 0
+    (about 40 s of driving, 80 frames); read it with ctxdrive_sumo.collect.SceneLogDataset."""
+    from ctxdrive_sumo.collect.run import CollectOptions, collect
+    out = tmp_path_factory.mktemp("small_dataset")
+    for name, ids in SMALL_DATASET_ROUTES:
+        collect(CollectOptions(scenarios=(REPO / "scenarios" / f"{name}.sumocfg",), out=out / name, route_ids=ids,
+                               quiet=True))
+    return out

@@ -75,6 +75,27 @@ class ExpertConfig:
             raise ValueError("ExpertConfig speeds, accelerations and steps must be positive")
 
 
+@dataclass(frozen=True)
+class ExpertFlags:
+    """Why the expert drives as it does at one tick (read-only; for data collection statistics).
+
+    Attributes:
+        junction: the ego's place on the route is inside a junction (an internal lane).
+        light: a red or yellow light or a stop sign ahead is what slows or holds the ego.
+        vehicle: a vehicle (a leader, a forecast crossing, a priority foe at the junction, traffic
+            in the target lane of a lane change) is what slows or holds the ego.
+        pedestrian: a pedestrian near or in the ego's corridor is what slows or holds the ego.
+
+    "Slows or holds": that limit is the lowest of the tick and lies below the ego's speed (or
+    the ego stands).  Several can be set at once when their limits are equal.
+    """
+
+    junction: bool = False
+    light: bool = False
+    vehicle: bool = False
+    pedestrian: bool = False
+
+
 def _interp(x: float, xp: list[float], fp: list[float]) -> float:
     """``np.interp`` for one point (same arithmetic, so the same result bit for bit)."""
     j = bisect.bisect_right(xp, x) - 1
@@ -95,6 +116,8 @@ class ExpertAgent(Agent):
         self._route: AgentRoute | None = None
         self._v_now = 0.0
         self._hazard_v: float | None = None
+        self._hazard_ped = False  # whether a pedestrian set _hazard_v
+        self.flags = ExpertFlags()  # of the last run_step
 
     # -- route set-up ---------------------------------------------------------------------
     def set_route(self, route: AgentRoute) -> None:
@@ -107,6 +130,7 @@ class ExpertAgent(Agent):
         self._tracker = PathTracker(self._xy, self._s, cfg.spec, cfg.pursuit)
         speed = np.array([min(cfg.cruise_speed_mps, world.lanes[lid].speed_mps) for lid in plan.lane_ids])
         internal = np.array([world.lanes[lid].is_internal for lid in plan.lane_ids])
+        self._internal = internal.tolist()
         speed = np.where(internal, np.minimum(speed, cfg.junction_speed_mps), speed)
         curvature = self._curvature(plan.yaw, plan.s_m)
         self._v_limit = np.minimum(speed, np.sqrt(cfg.max_lat_accel_mps2 / np.maximum(curvature, 1e-4)))
@@ -128,6 +152,8 @@ class ExpertAgent(Agent):
         self._x_list, self._y_list = self._xy[:, 0].tolist(), self._xy[:, 1].tolist()
         self._yaw_list = np.unwrap(plan.yaw).tolist()
         self._hazard_v: float | None = None
+        self._hazard_ped = False
+        self.flags = ExpertFlags()
         self._stop_timer = 0.0
         self._wait_time = 0.0
 
@@ -173,8 +199,19 @@ class ExpertAgent(Agent):
             self._wait_time = 0.0
         limits.append(yield_v)
         target = max(0.0, min(limits))
+        self.flags = self._flags(limits, target, v)
         steer = self._tracker.steer((ego.x, ego.y), ego.yaw, v)
         return self._longitudinal(target, v, steer)
+
+    def _flags(self, limits: list[float], target: float, v: float) -> ExpertFlags:
+        """The :class:`ExpertFlags` of this tick from its speed limits (profile, light/stop, actors,
+        yield/lane change); reads only, so the driving is unchanged."""
+        low = min(limits)
+        slows = target < v - 1e-3 or target < 0.05
+        binds = [slows and lim == low for lim in limits]
+        return ExpertFlags(junction=self._internal[self._tracker.index], light=binds[1],
+                           vehicle=binds[3] or (binds[2] and not self._hazard_ped),
+                           pedestrian=binds[2] and self._hazard_ped)
 
     def _profile_speed(self, s_ego: float, v: float) -> float:
         """Fastest speed now from which every limit ahead can be met at comfortable braking."""
@@ -308,6 +345,7 @@ class ExpertAgent(Agent):
     def _actor_speed(self, snap: WorldSnapshot, s_ego: float, s_front: float, v: float) -> float:
         """Speed limit from actors forecast into the ego's corridor along the route."""
         cfg, actors, ego = self.config, snap.actors, snap.ego
+        self._hazard_ped = False
         if len(actors) == 0:
             return math.inf
         reach = max(25.0, v * cfg.hazard_horizon_s + v * v / (2 * cfg.comfort_decel_mps2) + 10.0)
@@ -350,18 +388,24 @@ class ExpertAgent(Agent):
                 if k == 0:
                     v_par = speed * math.cos(rel)
                     if v_par > 0.5 and c > 0.7:  # a leader: keep a time gap
-                        limit = min(limit, math.sqrt(max(0.0, v_par * v_par + 2 * cfg.comfort_decel_mps2 *
-                                                         (gap - cfg.time_headway_s * v))))
+                        new = math.sqrt(max(0.0, v_par * v_par + 2 * cfg.comfort_decel_mps2 *
+                                            (gap - cfg.time_headway_s * v)))
                     else:
-                        limit = min(limit, self._stop_speed(gap))
+                        new = self._stop_speed(gap)
                 elif max(0.0, s - along - s_front) / max(v, 1.0) > t - 1.5:  # it gets there before the ego
-                    limit = min(limit, self._stop_speed(gap))
+                    new = self._stop_speed(gap)
+                else:
+                    new = math.inf
+                if new < limit:  # min(limit, new), noting who set it
+                    limit, self._hazard_ped = new, is_ped
                 if not is_ped:
                     break  # pedestrians go on feeding ped_s
         if ped_s < math.inf:  # pedestrians change their mind faster than a car can stop
             b = cfg.comfort_decel_mps2
-            limit = min(limit, math.sqrt(cfg.pedestrian_caution_mps ** 2 +
-                                         2 * b * max(0.0, (ped_s - s_front) - self._v_now * cfg.preview_s)))
+            new = math.sqrt(cfg.pedestrian_caution_mps ** 2 +
+                            2 * b * max(0.0, (ped_s - s_front) - self._v_now * cfg.preview_s))
+            if new < limit:
+                limit, self._hazard_ped = new, True
         return limit
 
     def _longitudinal(self, target: float, v: float, steer: float) -> Control:
