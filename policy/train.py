@@ -94,8 +94,8 @@ def run_epoch(model, ds: FrameDataset, cfg: TrainConfig, epoch: int, device, opt
                 loss.backward()
                 optimizer.step()
             k = truth.shape[0]
-            total_l1 += float(loss) * k
-            total_l2 += float(torch.linalg.norm(pred[:, -1] - truth[:, -1], dim=1).sum())
+            total_l1 += float(loss.detach()) * k
+            total_l2 += float(torch.linalg.norm(pred[:, -1] - truth[:, -1], dim=1).sum().detach())
             n += k
             if progress is not None and train:
                 progress.step(epoch + 1, epochs, n, len(ds), total_l1 / n)

@@ -1,0 +1,119 @@
+"""Training, resume, open-loop and closed-loop runs of the tiny network on real collected logs."""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+
+import pytest
+
+torch = pytest.importorskip("torch")
+pytest.importorskip("torchvision")
+
+from ctxdrive_sumo.cli.evaluate import main as sumo_eval  # noqa: E402
+from ctxdrive_sumo.report import read_routes_csv  # noqa: E402
+from ctxdrive_policy.checkpoint import load_checkpoint  # noqa: E402
+from ctxdrive_policy.cli import openloop_main, train_main  # noqa: E402
+from ctxdrive_policy.config import TrainConfig, preset, preset_sensor_config  # noqa: E402
+from ctxdrive_policy.data import FrameDataset, model_inputs, open_logs  # noqa: E402
+from ctxdrive_policy.model import ContextDriveNet  # noqa: E402
+from tests import nets  # noqa: E402
+
+LANE_Y = -4.8  # the outer eastbound lane of the straight net
+TRAIN = ["--config", "tiny", "--modalities", "bev", "--batch-size", "16", "--threads", "1", "-q"]
+
+
+def rows(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def test_tiny_network_overfits_a_handful_of_logged_frames(small_dataset):
+    torch.manual_seed(0)
+    torch.set_num_threads(1)
+    cfg = preset("tiny")
+    logs = open_logs([small_dataset], cfg, preset_sensor_config("tiny"))
+    frames = FrameDataset(logs, range(0, len(logs), max(1, len(logs) // 4))[:4], TrainConfig())
+    batch = torch.utils.data.default_collate([frames[i] for i in range(len(frames))])
+    sensors, speed, target = model_inputs(batch, torch.device("cpu"))
+    model = ContextDriveNet(cfg)
+    opt = torch.optim.AdamW(model.parameters(), lr=1e-3, weight_decay=0.01)
+    losses = []
+    for _ in range(30):
+        loss = torch.nn.functional.l1_loss(model(sensors, speed, target), batch["waypoints"])
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+        losses.append(float(loss.detach()))
+    assert min(losses[-5:]) <= 0.2 * losses[0], losses  # L1 falls by at least 80 %
+
+
+@pytest.fixture(scope="module")
+def bev_run(small_dataset, tmp_path_factory):
+    """One epoch, then resumed to two; and two epochs straight, for comparison."""
+    base = tmp_path_factory.mktemp("bev_run")
+    assert train_main([str(small_dataset), "--out", str(base / "resumed"), "--epochs", "1", *TRAIN]) == 0
+    assert train_main([str(small_dataset), "--out", str(base / "resumed"), "--resume", "--epochs", "2", "-q"]) == 0
+    assert train_main([str(small_dataset), "--out", str(base / "straight"), "--epochs", "2", *TRAIN]) == 0
+    return base
+
+
+def test_training_writes_its_log_and_resumes_exactly(bev_run):
+    log = rows(bev_run / "resumed" / "train_log.csv")
+    assert [r["epoch"] for r in log] == ["1", "2"]
+    assert all(math.isfinite(float(r["train_l1_m"])) and math.isfinite(float(r["val_l1_m"])) for r in log)
+    assert (bev_run / "resumed" / "loss_curve.png").stat().st_size > 1000
+    resumed, straight = (load_checkpoint(bev_run / n / "last.pt") for n in ("resumed", "straight"))
+    assert resumed.epoch == straight.epoch == 2
+    assert resumed.data["towns"] == ["town01", "town02"] and "town02" in resumed.data["split"]
+    for k, v in straight.state_dict.items():  # seeds fixed per epoch: the resumed run is the same run
+        assert torch.equal(v, resumed.state_dict[k]), k
+
+
+def test_openloop_reports_l2_beside_constant_velocity(bev_run, small_dataset, tmp_path, capsys):
+    out = tmp_path / "ol.csv"
+    assert openloop_main([str(bev_run / "straight" / "best.pt"), str(small_dataset), "--csv", str(out)]) == 0
+    table = rows(out)
+    assert [r["model"] for r in table] == ["straight", "constant velocity"]
+    assert table[0]["frames"] == table[1]["frames"] and int(table[0]["frames"]) > 50
+    for r in table:  # horizon 4 = 2 s: L2 at 1 s and 2 s, 3 s left blank
+        assert float(r["l2_1s_m"]) < float(r["l2_2s_m"]) and math.isnan(float(r["l2_3s_m"]))
+    assert "constant velocity" in capsys.readouterr().out
+
+
+def test_bad_training_input_is_one_line(small_dataset, bev_run, tmp_path, capsys):
+    (tmp_path / "empty").mkdir()
+    assert train_main([str(tmp_path / "empty"), "--out", str(tmp_path / "r"), *TRAIN]) == 2
+    assert train_main([str(tmp_path / "missing"), "--out", str(tmp_path / "r"), *TRAIN]) == 2
+    assert train_main([str(small_dataset), "--out", str(bev_run / "straight"), *TRAIN]) == 2  # holds a run
+    assert train_main([str(small_dataset), "--out", str(tmp_path / "r"), "--horizon", "9", *TRAIN]) == 2
+    errors = capsys.readouterr().err.strip().splitlines()
+    assert len(errors) == 4 and all(e.startswith("sumo-train: error: ") for e in errors), errors
+    assert "no usable frames" in errors[0] or "no finished route" in errors[0]
+    assert "not found" in errors[1] and "--resume" in errors[2] and "horizon" in errors[3]
+
+
+def test_tiny_checkpoint_drives_a_route_through_sumo_eval(bev_run, straight_net, tmp_path, capsys):
+    cfg = nets.write_scenario(tmp_path, "policy", straight_net, {"p": [(20, LANE_Y, 0), (60, LANE_Y, 0)]})
+    agent_cfg = tmp_path / "agent.json"
+    agent_cfg.write_text(json.dumps({"checkpoint": str(bev_run / "straight" / "best.pt"), "every_k_ticks": 5}))
+    shape_check = tmp_path / "shape_check.py"
+    shape_check.write_text(
+        "from ctxdrive_policy.agent import PolicyAgent\n\n"
+        "class ShapeCheck(PolicyAgent):\n"
+        "    def run_step(self, obs):\n"
+        "        assert obs.sensors['bev'].shape == (64, 64), obs.sensors['bev'].shape  # the checkpoint's rig\n"
+        "        return super().run_step(obs)\n")
+    for spec, n in (("policy", 1), (f"{shape_check}:ShapeCheck", 2)):
+        assert sumo_eval([str(cfg), "--agent", spec, "--checkpoint", str(agent_cfg), "--out", str(tmp_path / f"r{n}"),
+                          "-q"]) == 0
+        (row,) = read_routes_csv(tmp_path / f"r{n}" / "routes.csv")
+        assert row["status"] != "Failed - Agent crashed", row.get("error")
+    # a missing or foreign checkpoint: one line, exit 2, before anything is driven
+    (tmp_path / "foreign.pt").write_bytes(b"not a checkpoint")
+    for bad in (tmp_path / "missing.pt", tmp_path / "foreign.pt"):
+        assert sumo_eval([str(cfg), "--agent", "policy", "--checkpoint", str(bad), "--out", str(tmp_path / "x"),
+                          "-q"]) == 2
+    errors = capsys.readouterr().err.strip().splitlines()
+    assert len(errors) == 2 and "not found" in errors[0] and "not a readable checkpoint" in errors[1], errors
