@@ -55,17 +55,21 @@ def _network_paths(meta: dict, folder: Path) -> tuple[Path, tuple[Path, ...]]:
     return locate(meta["network"]), tuple(locate(e) for e in meta.get("additional", ()))
 
 
+def _pose(log: SceneLog, i: int, perturbation: Perturbation | None) -> tuple[float, float, float]:
+    """Frame ``i``'s ego box centre and yaw (world frame), moved by ``perturbation``."""
+    x, y, _, yaw = log.arrays["ego"][i, :4].tolist()
+    return perturbation.apply(x, y, yaw) if perturbation is not None else (x, y, yaw)
+
+
 def render_frame(suite, log: SceneLog, i: int, step_length_s: float,
                  perturbation: Perturbation | None = None) -> tuple[dict, tuple[float, float, float]]:
     """Sensors of frame ``i`` (the ego moved by ``perturbation``) and the rendered ego pose (x, y, yaw)."""
-    e = log.arrays["ego"][i]
-    x, y, yaw = float(e[0]), float(e[1]), float(e[3])
+    x, y, yaw = _pose(log, i, perturbation)
     if perturbation is not None and not perturbation.is_zero:
-        x, y, yaw = perturbation.apply(x, y, yaw)
         snap = log.snapshot(i, step_length_s, log.ego_state(i, x, y, yaw))
     else:
         snap = log.snapshot(i, step_length_s)
-    return (suite.render(snap) if suite.names else {}), (x, y, yaw)
+    return suite.render(snap), (x, y, yaw)
 
 
 class SceneLogDataset:
@@ -181,7 +185,10 @@ class SceneLogDataset:
             raise IndexError(f"sample {i} out of range for {len(self)} samples")
         r, k = self.route_and_frame(i % len(self))
         meta, log = self.meta[r], self._logs[r]
-        sensors, (x, y, yaw) = render_frame(self.suite(r), log, k, float(meta["step_length_s"]), perturbation)
+        if self.sensor_names:
+            sensors, (x, y, yaw) = render_frame(self.suite(r), log, k, float(meta["step_length_s"]), perturbation)
+        else:  # labels only
+            sensors, (x, y, yaw) = {}, _pose(log, k, perturbation)
         a = log.arrays
         origin = (x, y)
         return {"sensors": sensors,

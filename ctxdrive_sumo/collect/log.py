@@ -35,6 +35,7 @@ import os
 import tempfile
 import zipfile
 from dataclasses import dataclass
+from functools import cached_property
 from pathlib import Path
 
 import numpy as np
@@ -176,32 +177,38 @@ class SceneLog:
         return len(self.arrays["tick"])
 
     def __getattr__(self, name: str) -> np.ndarray:
+        """The array ``name`` (``log.ego`` is ``log.arrays["ego"]``)."""
         try:
             return self.__dict__["arrays"][name]
         except KeyError:
             raise AttributeError(name) from None
 
+    @cached_property
+    def string_list(self) -> list[str]:
+        """``strings`` as Python strings (indexing a numpy string array makes a numpy scalar each time)."""
+        return self.arrays["strings"].tolist()
+
     def ego_state(self, i: int, x: float | None = None, y: float | None = None, yaw: float | None = None) -> EgoState:
         """The ego of frame ``i`` (optionally moved to box centre ``x``, ``y`` and ``yaw``, world frame)."""
         e = self.arrays["ego"][i].tolist()
-        c = self.arrays["applied"][i].tolist()
+        steer, throttle, brake = self.arrays["applied"][i].tolist()
         return EgoState(x=e[0] if x is None else x, y=e[1] if y is None else y, z=e[2],
                         yaw=e[3] if yaw is None else yaw, speed_mps=e[4], accel_mps2=e[5], steer_rad=e[6],
-                        length=e[7], width=e[8], height=e[9], lane_id=str(self.strings[self.ego_lane[i]]),
-                        lane_pos=e[10], control=Control.clipped(*c))
+                        length=e[7], width=e[8], height=e[9], lane_id=self.string_list[int(self.ego_lane[i])],
+                        lane_pos=e[10], control=Control(steer, throttle, brake))
 
     def snapshot(self, i: int, step_length_s: float, ego: EgoState | None = None) -> WorldSnapshot:
         """The :class:`WorldSnapshot` of frame ``i`` as the sensors saw it (``ego``: another ego state)."""
         a = self.arrays
-        strings = a["strings"]
+        strings = self.string_list
         lo, hi = int(a["actor_start"][i]), int(a["actor_start"][i + 1])
         rows = []
         for f, (aid, tid, kind, lane, signals) in zip(a["actor_f"][lo:hi].tolist(), a["actor_i"][lo:hi].tolist()):
             x, y, z, yaw, speed, length, width, height, lane_pos = f
-            rows.append((str(strings[aid]), str(strings[tid]), kind, x, y, z, yaw, speed, length, width, height,
-                         str(strings[lane]), lane_pos, signals))
+            rows.append((strings[aid], strings[tid], kind, x, y, z, yaw, speed, length, width, height,
+                         strings[lane], lane_pos, signals))
         lo, hi = int(a["tls_start"][i]), int(a["tls_start"][i + 1])
-        tls = {str(strings[t]): str(strings[s]) for t, s in a["tls"][lo:hi].tolist()}
+        tls = {strings[t]: strings[s] for t, s in a["tls"][lo:hi].tolist()}
         return WorldSnapshot(tick=int(a["tick"][i]), step_length_s=step_length_s,
                              ego=ego if ego is not None else self.ego_state(i),
                              actors=Actors.from_rows(rows), tls_states=tls)
