@@ -19,11 +19,13 @@ import sys
 import tempfile
 from dataclasses import asdict, dataclass
 from pathlib import Path
+from typing import Sequence
 
 from ctxdrive_sumo import __version__
 from ctxdrive_sumo.collect.log import DatasetError
 from ctxdrive_sumo.collect.recorder import META_NAME, SceneRecorder, file_sha256, route_folder_name
 from ctxdrive_sumo.errors import UserError
+from ctxdrive_sumo.hooks import Callback
 from ctxdrive_sumo.report import atomic_write_text
 
 DATASET_JSON = "dataset.json"
@@ -129,8 +131,9 @@ def _file_entry(path: Path, out: Path) -> dict:
             "sha256": file_sha256(path)}
 
 
-def collect(opts: CollectOptions) -> list[dict]:
-    """Run the collection (see module docstring); returns the meta of every route written now."""
+def collect(opts: CollectOptions, extra_callbacks: Sequence[Callback] = ()) -> list[dict]:
+    """Run the collection (see module docstring); returns the meta of every route written now.
+    ``extra_callbacks`` see the drive too (after the recorder)."""
     from ctxdrive_sumo.cli.evaluate import select_routes
     from ctxdrive_sumo.routes import plan_route
     from ctxdrive_sumo.scenario import load_scenario
@@ -151,11 +154,12 @@ def collect(opts: CollectOptions) -> list[dict]:
         from ctxdrive_sumo.world.map import load_world
         world = load_world(scenario.net_path, scenario.additional_files)
         plans = [plan_route(world, spec) for spec in specs]
-        written += _collect_scenario(opts, out, scenario, world, plans, every)
+        written += _collect_scenario(opts, out, scenario, world, plans, every, extra_callbacks)
     return written
 
 
-def _collect_scenario(opts: CollectOptions, out: Path, scenario, world, plans, every: int) -> list[dict]:
+def _collect_scenario(opts: CollectOptions, out: Path, scenario, world, plans, every: int,
+                      extra_callbacks: Sequence[Callback]) -> list[dict]:
     from ctxdrive_sumo.cli.progress import ProgressCallback
     from ctxdrive_sumo.collect.noise import CollectionDriver, NoiseConfig
     from ctxdrive_sumo.evaluation import choose_sumo_process, finalize_record
@@ -186,7 +190,7 @@ def _collect_scenario(opts: CollectOptions, out: Path, scenario, world, plans, e
         render = RouteRenderer(world, scenario.step_length_s, opts.horizon)
     recorder = SceneRecorder(driver, lambda r: scenario_dir / route_folder_name(r.route_id, r.repetition),
                              every, meta, render)
-    callbacks = [recorder]
+    callbacks = [recorder, *extra_callbacks]
     if not opts.quiet:
         callbacks.append(ProgressCallback())
     try:
