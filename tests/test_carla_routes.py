@@ -96,3 +96,20 @@ def test_committed_route_sets_move_forward_about_1m_apart(cfg):
         plan = plan_route(world, spec)
         assert_moves_forward(plan, f"{cfg} route {spec.route_id}")
         assert plan.length_m <= 1.15 * keypoint_length(spec.keypoints) + 50.0, (cfg, spec.route_id)
+
+
+def test_summary_flags_a_detour_between_key_points(grid):
+    from ctxdrive_sumo.routes import RouteSpec
+    from ctxdrive_sumo.routes.summary import summarize
+
+    fine = plan_route(grid, RouteSpec("ok", "t", np.array([(4.8, 20, 0), (4.8, 60, 0), (4.8, 61, 0), (4.8, 120, 0)])))
+    s = summarize(fine, grid)
+    assert s.detours == () and s.length_ratio == pytest.approx(1.0, abs=0.01)
+    assert list(fine.keypoint_index) == sorted(fine.keypoint_index)
+    # the third key point 30 m behind the second on the same lane: once around a block
+    back = plan_route(grid, RouteSpec("loop", "t", np.array([(4.8, 20, 0), (4.8, 90, 0), (4.8, 60, 0)])))
+    s = summarize(back, grid)
+    assert s.detours == (1,) and s.length_ratio > 3.0
+    # 3 m behind counts as reached: no loop
+    near = plan_route(grid, RouteSpec("near", "t", np.array([(4.8, 20, 0), (4.8, 90, 0), (4.8, 87, 0)])))
+    assert summarize(near, grid).detours == () and near.length_m == pytest.approx(70.0, abs=0.5)

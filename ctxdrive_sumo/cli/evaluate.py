@@ -102,24 +102,28 @@ def select_routes(specs, route_ids, source: Path):
 
 
 def check_routes(scenario, world, specs, out=sys.stdout) -> int:
-    """Plan every route and print its summary; returns 0, or 2 when any route has a problem."""
+    """Plan every route and print its summary (with its length against its key-point polyline);
+    returns 0, or 2 when any route has a problem (it cannot be planned, or it has a detour)."""
     from ctxdrive_sumo.errors import RouteError
     from ctxdrive_sumo.routes import plan_route
     from ctxdrive_sumo.routes.summary import summarize
     out.write(f"{scenario.cfg_path.name}: {len(specs)} route(s) in {scenario.routes_path.name}\n")
-    out.write(f"{'route':>8} {'length_m':>9} {'keypts':>6} {'junct':>5} {'lights':>6} {'stops':>5} "
-              f"{'left':>4} {'right':>5} {'lanechg':>7}  problem\n")
+    out.write(f"{'route':>8} {'length_m':>9} {'keypts':>6} {'kp_len_m':>9} {'ratio':>5} {'junct':>5} "
+              f"{'lights':>6} {'stops':>5} {'left':>4} {'right':>5} {'lanechg':>7}  problem\n")
     problems = 0
     for spec in specs:
         try:
             s = summarize(plan_route(world, spec), world)
         except RouteError as exc:
             problems += 1
-            out.write(f"{spec.route_id:>8} {'-':>9} {len(spec.keypoints):>6} {'':>5} {'':>6} {'':>5} {'':>4} "
-                      f"{'':>5} {'':>7}  {exc.problem}\n")
+            out.write(f"{spec.route_id:>8} {'-':>9} {len(spec.keypoints):>6} {'':>9} {'':>5} {'':>5} {'':>6} "
+                      f"{'':>5} {'':>4} {'':>5} {'':>7}  {exc.problem}\n")
             continue
-        out.write(f"{s.route_id:>8} {s.length_m:9.1f} {s.keypoints:>6} {s.junctions:>5} {s.signalized:>6} "
-                  f"{s.stop_controlled:>5} {s.left_turns:>4} {s.right_turns:>5} {s.lane_changes:>7}  -\n")
+        problem = "; ".join(f"detour between key points {k} and {k + 1}" for k in s.detours) or "-"
+        problems += bool(s.detours)
+        out.write(f"{s.route_id:>8} {s.length_m:9.1f} {s.keypoints:>6} {s.keypoint_length_m:9.1f} "
+                  f"{s.length_ratio:5.2f} {s.junctions:>5} {s.signalized:>6} {s.stop_controlled:>5} "
+                  f"{s.left_turns:>4} {s.right_turns:>5} {s.lane_changes:>7}  {problem}\n")
     return 2 if problems else 0
 
 

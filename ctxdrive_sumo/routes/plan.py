@@ -62,6 +62,7 @@ class RoutePlan:
         links: the junction links crossed, in order.
         link_start_index: (len(links),) dense index where each link's first internal lane begins.
         sparse: the downsampled plan for the agent.
+        keypoint_index: (K,) int dense index where each key point was resolved (non-decreasing).
     """
 
     route_id: str
@@ -76,6 +77,7 @@ class RoutePlan:
     links: tuple[Link, ...]
     link_start_index: np.ndarray
     sparse: SparsePlan
+    keypoint_index: np.ndarray | None = None
 
     @property
     def length_m(self) -> float:

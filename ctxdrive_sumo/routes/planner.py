@@ -132,11 +132,13 @@ def _densify(world: WorldMap, visits: list[_Visit]):
     that follow it by the offset from the new lane back to the old one, fading (smoothstep)
     to zero over its blend length, across lane and edge ends if the road pieces are short.
     """
-    pts, lanes, opts, links, changes = [], [], [], [], []
+    pts, lanes, opts, links, changes, at_key = [], [], [], [], [], []
     for i, v in enumerate(visits):
         option, link = _visit_label(world, v.lane)
         n = max(2, math.ceil((v.s1 - v.s0) / HOP_M) + 1) if v.s1 - v.s0 > 1e-6 else 1
         pts.append(search.sample(world, v.lane, np.linspace(v.s0, v.s1, n)))
+        span = max(v.s1 - v.s0, 1e-9)
+        at_key += [len(lanes) + round(min(max((s - v.s0) / span, 0.0), 1.0) * (n - 1)) for s in v.anchors]
         if i > 0 and visits[i - 1].change is not None:
             prev = visits[i - 1]
             offset = search.sample(world, prev.lane, np.array([prev.change[0]]))[0] - pts[-1][0]
@@ -157,7 +159,8 @@ def _densify(world: WorldMap, visits: list[_Visit]):
         follow = inside[opts[inside] == RoadOption.LANEFOLLOW]
         opts[follow] = RoadOption.CHANGELANELEFT if side == search.LEFT else RoadOption.CHANGELANERIGHT
     idx = _forward_indices(xyz)
-    return xyz[idx], tuple(lanes[j] for j in idx), opts[idx], [links[j] for j in idx]
+    at_key = np.minimum(np.searchsorted(idx, np.array(at_key), side="left"), len(idx) - 1)
+    return xyz[idx], tuple(lanes[j] for j in idx), opts[idx], [links[j] for j in idx], at_key
 
 
 def _forward_indices(xyz: np.ndarray, min_gap_m: float = 0.05, overlap_m: float = 1.5) -> np.ndarray:
@@ -199,7 +202,7 @@ def plan_route(world: WorldMap, route: RouteSpec) -> RoutePlan:
         raise RouteError(route.source, f"route {route.route_id}: needs at least 2 waypoints")
     visits = _visits(world, route)
     _place_lane_changes(world, visits)
-    xyz, lane_ids, options, point_links = _densify(world, visits)
+    xyz, lane_ids, options, point_links, keypoint_index = _densify(world, visits)
     if len(xyz) < 2:
         raise RouteError(route.source, f"route {route.route_id}: key points give an empty route")
     d = np.diff(xyz, axis=0)
@@ -222,4 +225,5 @@ def plan_route(world: WorldMap, route: RouteSpec) -> RoutePlan:
     sparse = SparsePlan(dense_index=keep, xyz=xyz[keep], gps=world_to_gps(world, xyz[keep]), options=options[keep])
     return RoutePlan(route_id=route.route_id, town=route.town, keypoints=np.asarray(route.keypoints, np.float64),
                      xyz=xyz, yaw=yaw, lane_ids=lane_ids, options=options, s_m=s_m, edges=tuple(edges),
-                     links=tuple(links), link_start_index=np.array(starts, dtype=np.int64), sparse=sparse)
+                     links=tuple(links), link_start_index=np.array(starts, dtype=np.int64), sparse=sparse,
+                     keypoint_index=keypoint_index.astype(np.int64))

@@ -149,6 +149,7 @@ def shortest_paths(world: WorldMap, start: Position, goals: list[Position]) -> l
     p0 = sample(world, start.lane, np.array([start.s_m]))[0]
     straight = max(float(np.hypot(*(sample(world, g.lane, np.array([g.s_m]))[0] - p0)[:2])) for g in goals)
     dist = {start.lane: lane_len(world, start.lane) - start.s_m}
+    entry = {start.lane: start.s_m}  # where each lane was entered (a lane change keeps the place)
     prev: dict[str, tuple[str, str]] = {}
     heap = [(dist[start.lane], start.lane)]
     found: dict[int, tuple[float, str, str]] = {}
@@ -160,14 +161,15 @@ def shortest_paths(world: WorldMap, start: Position, goals: list[Position]) -> l
         for cost, nxt, kind in graph.get(lane, ()):
             nd = d + cost
             for i in by_lane.get(nxt, ()):
-                if kind in (LEFT, RIGHT) and lane == start.lane and goals[i].s_m < start.s_m - REACHED_BACK_M:
-                    continue  # behind the start on the neighbouring lane: a loop, found otherwise
+                if kind in (LEFT, RIGHT) and goals[i].s_m < entry[lane] - REACHED_BACK_M:
+                    continue  # behind where a lane change can reach it: a loop, found otherwise
                 total = nd - lane_len(world, nxt) + goals[i].s_m
                 if i not in found or total < found[i][0]:
                     found[i] = (max(total, 0.0), lane, kind)
                     limit = min(limit, found[i][0] + 3.0 * straight + SEARCH_SLACK_M)
             if nd < dist.get(nxt, math.inf) - 1e-9:
                 dist[nxt] = nd
+                entry[nxt] = entry[lane] if kind in (LEFT, RIGHT) else 0.0
                 prev[nxt] = (lane, kind)
                 heapq.heappush(heap, (nd, nxt))
         if len(found) == sum(len(v) for v in by_lane.values()) and d > max(f[0] for f in found.values()):
