@@ -7,6 +7,8 @@ y_sumo = -y_carla + netOffset_y (netOffset from the converted net's <location>).
 
 from __future__ import annotations
 
+import os
+import re
 import subprocess
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
@@ -75,12 +77,23 @@ def import_routes(carla_routes: Path, net_path: Path, out_path: Path, town: str 
     return out
 
 
+#: background vehicles per town, as the Leaderboard 1.0 spawns them (route_scenario.py)
+LEADERBOARD_VEHICLES = {"Town01": 120, "Town02": 100, "Town03": 120, "Town04": 200, "Town05": 120,
+                        "Town06": 150, "Town07": 110, "Town08": 180, "Town09": 300, "Town10HD": 120}
+DEFAULT_VEHICLES = 120
+#: a SUMO vehicle standing this long is moved on along its route (gridlocks never freeze the town)
+IMPORT_TIME_TO_TELEPORT_S = 30
+
+
 @dataclass(frozen=True)
 class ImportedMap:
     net: Path
     sumocfg: Path
     vehicles: Path
     persons: Path
+    vehicle_count: int = 0
+    person_count: int = 0
+    notes: tuple[str, ...] = ()  # what the traffic generation had to change or leave out
 
 
 def convert_xodr(xodr: Path, net_out: Path) -> Path:
@@ -88,32 +101,78 @@ def convert_xodr(xodr: Path, net_out: Path) -> Path:
     if not Path(xodr).is_file():
         raise ScenarioError(xodr, "OpenDRIVE file not found")
     cmd = [str(sumo_tools.binary("netconvert")), "--opendrive-files", str(xodr), "-o", str(net_out), *XODR_OPTIONS]
-    proc = subprocess.run(cmd, capture_output=True, text=True)
+    proc = subprocess.run(cmd, capture_output=True, text=True, check=False)
     if proc.returncode != 0 or not Path(net_out).is_file():
         lines = [ln for ln in (proc.stderr + proc.stdout).splitlines() if ln.startswith("Error")]
         raise ScenarioError(xodr, "netconvert rejected it: " + (lines[0] if lines else "unknown error"))
+    _sidewalks_for_pedestrians(Path(net_out))
     return Path(net_out)
 
 
-def import_map(xodr: Path, out_dir: Path, name: str | None = None, vehicles: int = 120, persons: int = 60,
-               seed: int = 1) -> ImportedMap:
+_OPEN_SIDEWALK = re.compile(r'(<lane id="[^"]*" index="\d+") (?![^>]*allow=)([^>]*type="sidewalk")')
+
+
+def _sidewalks_for_pedestrians(net: Path) -> int:
+    """Make every sidewalk lane pedestrian-only; returns how many were open to all.
+
+    netconvert leaves some of CARLA's sidewalk pieces (the short ones at road ends) without
+    permissions, so cars could be routed, and the ego planned, onto them.  The lane line is
+    edited in place, so the geometry stays exactly as netconvert made it.
+    """
+    text = net.read_text(encoding="utf-8")
+    fixed, n = _OPEN_SIDEWALK.subn(r'\1 allow="pedestrian" \2', text)
+    if n:
+        net.write_text(fixed, encoding="utf-8")
+    return n
+
+
+def import_map(xodr: Path, out_dir: Path, name: str | None = None, vehicles: int | None = None,
+               persons: int = 60, seed: int = 1) -> ImportedMap:
     """A CARLA town (OpenDRIVE) -> ``<name>.net.xml``, background traffic and ``<name>.sumocfg``.
 
-    The sumocfg has no ego routes yet: import a Leaderboard route file with
-    :func:`import_routes` into ``<name>.routes.xml`` beside it.
+    The traffic is the Leaderboard's: a constant population (``vehicles``, default the
+    Leaderboard's count for the town) present from t = 0 on routes that keep them driving for
+    an hour, pedestrians where the map has sidewalks, and a 30 s teleport rule against
+    gridlocks.  Everything is built in a temporary folder inside ``out_dir`` and moved into
+    place only when complete; on failure nothing is left behind.  The sumocfg has no ego routes
+    yet: import a Leaderboard route file with :func:`import_routes` into ``<name>.routes.xml``.
     """
-    from ctxdrive_sumo.towns.traffic import TrafficParams, generate_persons, generate_vehicles
+    import shutil
+    import tempfile
 
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     name = name or Path(xodr).stem
-    net = convert_xodr(xodr, out_dir / f"{name}.net.xml")
-    params = TrafficParams(initial_vehicles=vehicles, vehicle_period_s=3.0, initial_bikes=5, bike_period_s=30.0,
-                           initial_persons=persons, person_period_s=4.0, seed=seed)
-    veh = out_dir / f"{name}.vehicles.rou.xml"
-    per = out_dir / f"{name}.persons.rou.xml"
-    generate_vehicles(net, veh, params)
-    generate_persons(net, per, params)
-    cfg = out_dir / f"{name}.sumocfg"
-    cfg.write_text(sumocfg_text(net.name, (veh.name, per.name)), encoding="utf-8")
-    return ImportedMap(net=net, sumocfg=cfg, vehicles=veh, persons=per)
+    count = LEADERBOARD_VEHICLES.get(name, DEFAULT_VEHICLES) if vehicles is None else vehicles
+    if count <= 0 or persons < 0:
+        raise ScenarioError(xodr, f"need a positive vehicle count and no negative pedestrian count "
+                                  f"(got {count}, {persons})")
+    work = Path(tempfile.mkdtemp(dir=out_dir, prefix=f".{name}.import-"))
+    try:
+        files, counts, notes = _build_imported(Path(xodr), work, name, count, persons, seed)
+        for f in files:
+            os.replace(f, out_dir / f.name)
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+    net, veh, per, cfg = (out_dir / f.name for f in files)
+    return ImportedMap(net=net, sumocfg=cfg, vehicles=veh, persons=per, vehicle_count=counts[0],
+                       person_count=counts[1], notes=notes)
+
+
+def _build_imported(xodr: Path, work: Path, name: str, vehicles: int, persons: int, seed: int):
+    """Every file of an imported town, built in ``work``: (files, (vehicles, persons), notes)."""
+    from ctxdrive_sumo.towns.traffic import (
+        Population,
+        generate_population,
+        generate_walkers,
+    )
+
+    net = convert_xodr(xodr, work / f"{name}.net.xml")
+    pop = Population(vehicles=vehicles, persons=persons, seed=seed)
+    veh, per = work / f"{name}.vehicles.rou.xml", work / f"{name}.persons.rou.xml"
+    n_veh, note_veh = generate_population(net, veh, pop)
+    n_per, note_per = generate_walkers(net, per, pop)
+    cfg = work / f"{name}.sumocfg"
+    cfg.write_text(sumocfg_text(net.name, (veh.name, per.name), time_to_teleport_s=IMPORT_TIME_TO_TELEPORT_S),
+                   encoding="utf-8")
+    return (net, veh, per, cfg), (n_veh, n_per), tuple(n for n in (note_veh, note_per) if n)

@@ -65,8 +65,11 @@ def cmd_import_map(args: argparse.Namespace) -> int:
     out = writable_dir(Path(args.out), "--out")
     m = import_map(Path(args.xodr), out, args.name, vehicles=args.vehicles, persons=args.persons,
                    seed=args.seed)
-    print(f"wrote {m.net}, {m.vehicles.name}, {m.persons.name}, {m.sumocfg.name}\n"
-          f"next: sumo-scenario import-routes ROUTES.xml --net {m.net} --out {m.sumocfg.with_suffix('')}.routes.xml")
+    print(f"wrote {m.net}, {m.vehicles.name}, {m.persons.name}, {m.sumocfg.name} "
+          f"({m.vehicle_count} vehicles driving from t = 0, {m.person_count} pedestrian walks)")
+    if m.notes:
+        print("traffic: " + "; ".join(m.notes))
+    print(f"next: sumo-scenario import-routes ROUTES.xml --net {m.net} --out {m.sumocfg.with_suffix('')}.routes.xml")
     return 0
 
 
@@ -107,7 +110,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("xodr", help="TownXX.xodr")
     p.add_argument("--out", required=True, help="output folder")
     p.add_argument("--name", help="file stem (default: the .xodr stem)")
-    p.add_argument("--vehicles", type=int, default=120, help="background vehicles at t = 0 (Leaderboard Town05: 120)")
+    p.add_argument("--vehicles", type=int, help="background vehicles, kept driving (default: the Leaderboard's "
+                                                "count for the town, e.g. Town01 120, Town04 200, Town06 150; else 120)")
     p.add_argument("--persons", type=int, default=60, help="pedestrians at t = 0")
     p.add_argument("--seed", type=int, default=1, help="seed of the traffic generation")
     p.set_defaults(func=cmd_import_map)

@@ -14,6 +14,7 @@ import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
 
+from ctxdrive_sumo.errors import ScenarioError
 from ctxdrive_sumo.towns import sumo_tools
 
 _COMMON = 'accel="{a}" decel="{d}" sigma="0.5" maxSpeed="{v}" minGap="{g}"'
@@ -130,3 +131,80 @@ def _write_routes(out: Path, els: list[ET.Element], types: str) -> None:
         lines.append("    " + ET.tostring(el, encoding="unicode").rstrip())
     lines.append("</routes>")
     out.write_text("\n".join(lines) + "\n", encoding="utf-8")
+
+
+# -- imported towns: a constant population, as the Leaderboard keeps --------------------
+#: randomTrips settings tried in turn until one gives trips on the network: (what it changes, options)
+_POPULATION_TRIES = (
+    ("", ["--fringe-factor", "1", "--min-distance", "300"]),
+    ("trips may start and end at the map's fringe", ["--allow-fringe", "--min-distance", "300"]),
+    ("trips may start and end at the map's fringe, shortest trip 100 m", ["--allow-fringe", "--min-distance", "100"]),
+    ("trips of any length from any edge", ["--allow-fringe"]),
+)
+
+
+@dataclass(frozen=True)
+class Population:
+    """Background traffic of an imported town: ``vehicles`` motor vehicles present from t = 0 on
+    routes long enough to keep driving for ``duration_s`` (at ~8 m/s), ``persons`` pedestrians
+    (0 when the map has no walkable lanes)."""
+
+    vehicles: int
+    persons: int
+    duration_s: float = 3600.0
+    seed: int = 1
+    legs: int = 40  # trips joined into one route per vehicle (randomTrips --intermediate)
+
+
+def generate_population(net: Path, out: Path, p: Population) -> tuple[int, str]:
+    """Write ``p.vehicles`` vehicles departing at t = 0 on long multi-leg routes; returns
+    (count, what had to change: '' or a phrase)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        work = Path(tmp)
+        types = work / "vtypes.add.xml"
+        types.write_text("<additional>\n" + vtypes_xml() + "</additional>\n", encoding="utf-8")
+        last: Exception | None = None
+        for note, extra in _POPULATION_TRIES:
+            opts = ["--vclass", "passenger", *extra, "--intermediate", str(p.legs),
+                    "--additional-file", types.resolve(), "--trip-attributes",
+                    'type="traffic" departLane="best" departSpeed="max"']
+            try:
+                els = _random_trips(net, work, "pop", 0, 1, 1.0 / (2 * p.vehicles), p.seed, opts)
+            except (ScenarioError, ET.ParseError, OSError) as exc:
+                last = exc
+                continue
+            if len(els) >= p.vehicles:
+                break
+            last = ScenarioError(net, f"only {len(els)} of {p.vehicles} vehicles could be routed")
+        else:
+            raise ScenarioError(net, f"no background vehicles could be routed: {last}")
+    els = _initial(els[: p.vehicles])
+    _write_routes(out, els, vtypes_xml())
+    return len(els), note
+
+
+def has_walkable_lanes(net: Path, min_total_m: float = 200.0) -> bool:
+    """True when the network's normal edges have at least ``min_total_m`` of lanes pedestrians may use."""
+    import sumolib
+
+    total = 0.0
+    for edge in sumolib.net.readNet(str(net), withInternal=False).getEdges():
+        total += sum(lane.getLength() for lane in edge.getLanes() if lane.allows("pedestrian"))
+    return total >= min_total_m
+
+
+def generate_walkers(net: Path, out: Path, p: Population) -> tuple[int, str]:
+    """Pedestrians for an imported town (walks on its sidewalks), or none with the reason."""
+    if p.persons <= 0:
+        return 0, "no pedestrians asked for"
+    if not has_walkable_lanes(net):
+        _write_routes(out, [], "")
+        return 0, "no pedestrians: the map has no walkable lanes"
+    params = TrafficParams(initial_vehicles=0, vehicle_period_s=0.0, initial_bikes=0, bike_period_s=0.0,
+                           initial_persons=p.persons, person_period_s=400.0 / p.persons,  # walks last ~400 s
+                           end_s=p.duration_s, seed=p.seed)
+    try:
+        return generate_persons(net, out, params), ""
+    except ScenarioError:
+        _write_routes(out, [], "")
+        return 0, "no pedestrians: randomTrips found no walks on the map's sidewalks"
