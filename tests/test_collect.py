@@ -81,8 +81,9 @@ def test_resume_after_a_kill_gives_the_uninterrupted_dataset(small_dataset, tmp_
 
 
 def test_noise_bursts_are_flagged_left_out_and_rendered_folders_match_the_loader(tmp_path):
-    out = tmp_path / "noisy"
-    collect(CollectOptions(scenarios=(TOWN01,), out=out, route_ids=("4",), noise=0.4, render=True, quiet=True))
+    out = tmp_path / "noisy"  # horizon 6 (3 s): the 1/2/3 s open-loop metric's labels
+    collect(CollectOptions(scenarios=(TOWN01,), out=out, route_ids=("4",), noise=0.4, render=True, horizon=6,
+                           quiet=True))
     folder = out / "town01_train_tiny" / "route4_rep0"
     log = read_log(folder / "log.npz")
     noisy = (log.flags & FLAG_NOISE) != 0
@@ -92,9 +93,9 @@ def test_noise_bursts_are_flagged_left_out_and_rendered_folders_match_the_loader
     clean = SceneLogDataset([out], sensors=("rgb_front", "bev"))
     every = SceneLogDataset([out], sensors=(), include_noisy=True)
     kept = {clean.route_and_frame(i)[1] for i in range(len(clean))}
-    assert len(every) == len(log) - 4 and 0 < len(clean) < len(every)
-    for k in kept:  # no kept label window (frames k .. k + 3) overlaps a burst
-        assert not noisy[k:k + 4].any()
+    assert len(every) == len(log) - 6 and 0 < len(clean) < len(every) and clean.horizon == 6
+    for k in kept:  # no kept label window (frames k .. k + 5) overlaps a burst
+        assert not noisy[k:k + 6].any()
     # --render: TransFuser folders, one entry per frame, equal to what the loader renders
     for sub in ("rgb_left", "rgb_front", "rgb_right", "topdown", "measurements"):
         assert len(list((folder / sub).iterdir())) == len(log)
@@ -106,6 +107,7 @@ def test_noise_bursts_are_flagged_left_out_and_rendered_folders_match_the_loader
     np.testing.assert_array_equal(cv2.imread(str(folder / "topdown" / f"{k:04d}.png"), cv2.IMREAD_UNCHANGED),
                                   s["sensors"]["bev"])
     m = json.loads((folder / "measurements" / f"{k:04d}.json").read_text())
+    assert s["waypoints"].shape == (6, 2)
     np.testing.assert_allclose(m["waypoints"], s["waypoints"], atol=1e-5)
     assert m["label_valid"] and m["command"] == s["command"] and abs(m["speed"] - s["speed_mps"]) < 1e-9
     last = json.loads((folder / "measurements" / f"{len(log) - 1:04d}.json").read_text())

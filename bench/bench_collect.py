@@ -1,0 +1,146 @@
+"""Collection speed beside sumo-eval on the same route, scene-log size, and loader throughput, in one run.
+
+    python bench/bench_collect.py                                    # town01_train_short route 0
+    python bench/bench_collect.py scenarios/town05_short.sumocfg --route-id 1 --repeats 3
+
+Drives the same route (same seed, so the same traffic) as (a) ``sumo-eval`` runs the
+expert (monitor, reports), (b) ``sumo-collect`` with scene logs, (c) ``sumo-collect
+--render``; alternating a, b, c, a, b, c, ... ``--repeats`` times after one warm-up round,
+so the drift of a shared machine hits every side.  Each is timed from the route's start to
+the end of its ``on_route_end`` hooks (so writing the log and rendering the image folders
+count); set-up (map, scenario) is excluded on every side.  Prints simulated seconds per
+wall second of each, the ratios b / a and c / a (of the totals, with the range of the
+rounds' own ratios), the log's size per hour of driving, and the loader's throughput
+(frame sets of three cameras + BEV per second on one core: ``cv2.setNumThreads(1)``, numba
+one thread), labels only, perturbed, and beside them ``SensorSuite.render`` alone on the same
+frames (snapshots rebuilt beforehand): the loader's own cost is the difference.
+Targets: b >= 20x real time; loader >= 300 frame sets/s; log < 50 MB/h.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import tempfile
+import time
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from ctxdrive_sumo.hooks import Callback
+
+REPO = Path(__file__).resolve().parents[1]
+
+
+class _RouteTimer(Callback):
+    """Wall time from on_route_start to the end of on_route_end (put it last in the hooks)."""
+
+    def __init__(self):
+        self.wall_s = 0.0
+        self.sim_s = 0.0
+
+    def on_route_start(self, route) -> None:
+        self._t0 = time.perf_counter()
+
+    def on_step(self, step) -> None:
+        self._sim = step.snapshot.time_s
+
+    def on_route_end(self, route, record) -> None:
+        self.wall_s += time.perf_counter() - self._t0
+        self.sim_s += self._sim
+
+
+def run_eval(cfg: Path, route_id: str, out: Path) -> _RouteTimer:
+    from ctxdrive_sumo.agents.expert import ExpertAgent
+    from ctxdrive_sumo.cli.evaluate import parse_options
+    from ctxdrive_sumo.evaluation import evaluate
+    from ctxdrive_sumo.routes import plan_route
+    from ctxdrive_sumo.scenario import load_scenario
+    from ctxdrive_sumo.world.map import load_world
+    opts = parse_options([str(cfg), "--route-ids", route_id, "--out", str(out), "-q"])
+    scenario = load_scenario(cfg)
+    world = load_world(scenario.net_path, scenario.additional_files)
+    plans = [plan_route(world, s) for s in scenario.read_routes() if s.route_id == route_id]
+    timer = _RouteTimer()
+    evaluate(opts, scenario, world, plans, ExpertAgent(), out, extra_callbacks=[timer])
+    return timer
+
+
+def run_collect(cfg: Path, route_id: str, out: Path, render: bool) -> _RouteTimer:
+    from ctxdrive_sumo.collect.run import CollectOptions, collect
+    timer = _RouteTimer()
+    collect(CollectOptions(scenarios=(cfg,), out=out, route_ids=(route_id,), render=render, quiet=True), [timer])
+    return timer
+
+
+def loader_rates(data: Path, samples: int, seed: int = 0) -> dict[str, float]:
+    """Samples per second on one core: full frame sets, labels only, and perturbed frame sets."""
+    import numba
+
+    from ctxdrive_sumo.collect import Perturbation, SceneLogDataset
+    cv2.setNumThreads(1)
+    numba.set_num_threads(1)
+    rng = np.random.default_rng(seed)
+    out = {}
+    for label, kwargs, pert in (("frame sets (3 RGB + BEV)", {}, None), ("labels only", {"sensors": ()}, None),
+                                ("perturbed frame sets", {}, Perturbation(1.0, 5.0))):
+        ds = SceneLogDataset([data], include_failed=True, **kwargs)
+        order = rng.integers(0, len(ds), size=samples)
+        for r in range(len(ds.meta)):  # warm-up: each network's map, raster cache, compiled kernels
+            ds.sample(next(i for i in range(len(ds)) if ds.route_and_frame(i)[0] == r), pert)
+        t0 = time.perf_counter()
+        for i in order:
+            ds.sample(int(i), pert)
+        out[label] = samples / (time.perf_counter() - t0)
+    # the sensors alone on the same frames (snapshots rebuilt beforehand): what the loader adds is the rest
+    from ctxdrive_sumo.collect.log import read_log
+    ds = SceneLogDataset([data], include_failed=True)
+    logs = {}
+    snaps = []
+    for i in order:
+        r, k = ds.route_and_frame(int(i))
+        log = logs.setdefault(r, read_log(ds._folders[r] / "log.npz"))
+        snaps.append((ds.suite(r), log.snapshot(k, float(ds.meta[r]["step_length_s"]))))
+    t0 = time.perf_counter()
+    for suite, snap in snaps:
+        suite.render(snap)
+    out["SensorSuite.render alone, same frames"] = samples / (time.perf_counter() - t0)
+    return out
+
+
+def main(argv=None) -> None:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("scenario", type=Path, nargs="?", default=REPO / "scenarios" / "town01_train_short.sumocfg")
+    p.add_argument("--route-id", default="0")
+    p.add_argument("--repeats", type=int, default=2)
+    p.add_argument("--samples", type=int, default=300, help="loader samples per measurement")
+    a = p.parse_args(argv)
+    rows = {"a sumo-eval": [], "b sumo-collect": [], "c sumo-collect --render": []}
+    with tempfile.TemporaryDirectory(prefix="bench_collect_") as tmp:
+        tmp = Path(tmp)
+        for r in range(a.repeats + 1):  # round 0 warms up (worker build, raster cache, numba)
+            t = [run_eval(a.scenario, a.route_id, tmp / f"eval{r}"),
+                 run_collect(a.scenario, a.route_id, tmp / f"col{r}", False),
+                 run_collect(a.scenario, a.route_id, tmp / f"ren{r}", True)]
+            if r:
+                for key, timer in zip(rows, t):
+                    rows[key].append(timer)
+        sim = rows["a sumo-eval"][0].sim_s
+        print(f"{a.scenario.name} route {a.route_id}: {sim:.1f} s simulated, {a.repeats} round(s)")
+        total = {k: sum(t.sim_s for t in v) / sum(t.wall_s for t in v) for k, v in rows.items()}
+        for key, rate in total.items():
+            print(f"  {key:<26} {rate:7.1f}x real time")
+        for key in ("b sumo-collect", "c sumo-collect --render"):
+            per = [(c.sim_s / c.wall_s) / (e.sim_s / e.wall_s) for c, e in zip(rows[key], rows["a sumo-eval"])]
+            ratio = total[key] / total["a sumo-eval"]
+            print(f"  ratio {key[0]} / a: {ratio:.3f} (rounds {min(per):.3f}-{max(per):.3f})")
+        meta = json.loads(next((tmp / "col1").rglob("meta.json")).read_text())
+        mb_h = meta["log_bytes"] / 1e6 / (meta["frames"] / meta["hz"] / 3600.0)
+        print(f"  scene log: {meta['log_bytes']} bytes for {meta['frames']} frames = {mb_h:.1f} MB per hour")
+        for label, rate in loader_rates(tmp / "col1", a.samples).items():
+            print(f"  loader, one core, {label:<38} {rate:8.1f} /s")
+
+
+if __name__ == "__main__":
+    main()
