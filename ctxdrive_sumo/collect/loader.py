@@ -7,8 +7,8 @@ ego moved by a :class:`Perturbation`, renders the requested sensors with any
 (waypoints and target point in the rendered ego's frame).  The contract with ``policy/`` is
 /work/drafts/LOADER_API.md (the README's "Training data" section).
 
-The logs are read whole and validated when the dataset is made (a 1 h route set of the
-default towns takes some 20 MB in memory); the map, static raster and sensor suite of each
+The logs are read whole and validated when the dataset is made (about 6 MB in memory per
+hour of driving); the map, static raster and sensor suite of each
 network are built on first use in each process, so a dataset can be pickled before use and
 sent to DataLoader workers.
 """
