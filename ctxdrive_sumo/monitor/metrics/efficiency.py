@@ -48,12 +48,11 @@ class Efficiency(Metric):
         ego = snap.ego
         x, y, r2 = ego.x, ego.y, self._radius2
         total, count = 0.0, 0
-        for box in snap.actors.boxes:  # (x, y, yaw, length, width, z, height, radius, speed, kind)
-            if box[9] != _PEDESTRIAN:
-                dx, dy = box[0] - x, box[1] - y
-                if dx * dx + dy * dy <= r2:
-                    total += abs(box[8])
-                    count += 1
+        for ax, ay, _, _, _, _, _, _, speed, kind in snap.actors.boxes:
+            dx, dy = ax - x, ay - y
+            if dx * dx + dy * dy <= r2 and kind != _PEDESTRIAN:
+                total += abs(speed)
+                count += 1
         if count:
             self._ego_sum += abs(ego.speed_mps)
             self._traffic_sum += total / count
