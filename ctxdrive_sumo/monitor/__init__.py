@@ -35,6 +35,12 @@ Criteria are small classes in a name registry (:data:`CRITERIA`,
 :func:`register`, :func:`build_criteria`); ``Monitor(..., criteria=names)`` picks
 a subset (``route_completion`` is required).  Differences from the Leaderboard's
 CARLA criteria are listed in ``monitor/README-notes.md``.
+
+Beside the score, route metrics (:mod:`ctxdrive_sumo.monitor.metrics`: ``success``,
+``efficiency_pct``, ``comfort_pct``) observe every tick after the criteria and land in
+``record.metrics``; ``Monitor(..., metrics=names)`` picks a subset (``()`` for none).
+They raise no event and change no score.  :func:`summarise` adds the success rate, the
+efficiency and comfort means and bootstrap intervals over repetitions (docs/metrics.md).
 """
 
 from ctxdrive_sumo.monitor.config import PROTOCOLS, ProtocolConfig, protocol_config
