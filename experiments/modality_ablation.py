@@ -1,0 +1,185 @@
+"""The paper's modality ablation on the CPU: does the BEV context help the cameras?
+
+    python experiments/modality_ablation.py --quick        # ~30 min on the 2-core machine
+    python experiments/modality_ablation.py                # the full profile (budget: 2 h)
+    python experiments/modality_ablation.py --out reports/ablation --quick   # re-run: finished steps are kept
+
+Steps (each skipped when its output exists, so an interrupted run continues):
+1. collect expert scene logs on the training towns (town01-04, town06) and held-out logs on
+   town05_short (a town never trained on), with the sumo-collect library (horizon 6: L2 up to 3 s);
+2. train the ``tiny`` config three times: cameras only, BEV only, cameras + BEV (same data,
+   seed, epochs; validation on the last training town, town06, held out);
+3. open-loop L2 at 1/2/3 s on the town05 logs, with the constant-velocity baseline;
+4. closed loop on town05_short routes: DS / RC / IP for each setting, the expert and the README's
+   target-point follower (its code block is extracted from README.md and run as a plug-in).
+
+Writes ``OUT/ablation.csv`` and ``OUT/ablation.png`` (bars: L2 mean, DS, RC, IP).
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import io
+import re
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+TRAIN_TOWNS = ("town01", "town02", "town03", "town04", "town06")
+SETTINGS = ("cameras", "bev", "both")
+
+
+@dataclass(frozen=True)
+class Profile:
+    """Sizes of one run. lr 1e-3 (not the paper's 1e-4): a few epochs on the CPU leave 1e-4 far from
+    converged; batch 16 gives more steps per epoch on a small data set."""
+
+    train_suffix: str  # training scenarios: <town>_train_<suffix>.sumocfg
+    train_routes: tuple[str, ...]
+    heldout_routes: tuple[str, ...]  # town05_short routes: open-loop logs and closed-loop runs
+    epochs: int
+    every_k_ticks: int  # the network runs every k-th tick in closed loop
+    batch_size: int = 16
+    lr: float = 1e-3
+
+
+PROFILES = {
+    "smoke": Profile("tiny", ("0",), ("5",), epochs=1, every_k_ticks=10),  # a pipeline check, minutes
+    "quick": Profile("tiny", ("0", "1"), ("1", "5"), epochs=2, every_k_ticks=4),
+    "full": Profile("tiny", tuple(str(i) for i in range(12)), ("0", "1", "3", "5", "7", "9"), epochs=4,
+                    every_k_ticks=2),
+}
+
+
+def log(msg: str) -> None:
+    print(f"[{time.strftime('%H:%M:%S')}] {msg}", file=sys.stderr, flush=True)
+
+
+def collect_data(out: Path, p: Profile) -> tuple[Path, Path]:
+    from ctxdrive_sumo.collect.run import CollectOptions, collect
+    train_dir, held_dir = out / "data_train", out / "data_town05"
+    scen = tuple(REPO / "scenarios" / f"{t}_train_{p.train_suffix}.sumocfg" for t in TRAIN_TOWNS)
+    log(f"collecting {len(p.train_routes)} routes x {len(scen)} training towns -> {train_dir}")
+    collect(CollectOptions(scenarios=scen, out=train_dir, route_ids=p.train_routes, horizon=6, quiet=True))
+    log(f"collecting town05_short routes {','.join(p.heldout_routes)} -> {held_dir}")
+    collect(CollectOptions(scenarios=(REPO / "scenarios" / "town05_short.sumocfg",), out=held_dir,
+                           route_ids=p.heldout_routes, horizon=6, quiet=True))
+    return train_dir, held_dir
+
+
+def train_setting(out: Path, data: Path, setting: str, p: Profile) -> Path:
+    from ctxdrive_policy.cli import train_main
+    run = out / f"tiny_{setting}"
+    if (run / "best.pt").exists() and (run / "train_log.csv").read_text().count("\n") > p.epochs:
+        return run / "best.pt"
+    resume = ["--resume"] if (run / "last.pt").exists() else []
+    log(f"training tiny {setting} ({p.epochs} epochs) -> {run}")
+    rc = train_main([str(data), "--out", str(run), "--config", "tiny", "--modalities", setting, "--horizon", "6",
+                     "--epochs", str(p.epochs), "--batch-size", str(p.batch_size), "--lr", str(p.lr),
+                     "--threads", "1", "-q", *resume])
+    if rc != 0:
+        raise SystemExit(f"training {setting} failed (exit {rc})")
+    return run / "best.pt"
+
+
+def openloop(ckpt: Path, held: Path) -> list[dict]:
+    from ctxdrive_policy.openloop import evaluate_openloop
+    return evaluate_openloop(ckpt, [held])
+
+
+def closed_loop(out: Path, name: str, agent: str, p: Profile, checkpoint: Path | None = None) -> dict:
+    """Mean DS / RC / IP over the held-out town05_short routes."""
+    from ctxdrive_sumo.cli.evaluate import main as sumo_eval
+    from ctxdrive_sumo.report import read_routes_csv
+    run = out / f"eval_{name}"
+    if not (run / "routes.csv").exists() or len(read_routes_csv(run / "routes.csv")) < len(p.heldout_routes):
+        args = [str(REPO / "scenarios" / "town05_short.sumocfg"), "--route-ids", ",".join(p.heldout_routes),
+                "--agent", agent, "--out", str(run), "-q"]
+        if (run / "routes.csv").exists():
+            args.append("--resume")
+        if checkpoint is not None:
+            cfg = out / f"agent_{name}.json"
+            cfg.write_text(f'{{"checkpoint": "{checkpoint.resolve()}", "every_k_ticks": {p.every_k_ticks}}}\n')
+            args += ["--checkpoint", str(cfg)]
+        log(f"closed loop: {name} on town05_short routes {','.join(p.heldout_routes)}")
+        if sumo_eval(args) != 0:
+            raise SystemExit(f"closed loop {name} failed")
+    rows = read_routes_csv(run / "routes.csv")
+    mean = lambda k: sum(float(r[k]) for r in rows) / len(rows)  # noqa: E731
+    return {"ds": mean("driving_score"), "rc": mean("route_completion"), "ip": mean("infraction_penalty"),
+            "routes": len(rows), "crashed": sum(r["status"] == "Failed - Agent crashed" for r in rows)}
+
+
+def target_follower(out: Path) -> str:
+    """The README's 'Writing an agent' example, written out as a plug-in file."""
+    section = (REPO / "README.md").read_text().split("## Writing an agent", 1)[1]
+    code = re.search(r"```python\n(.*?)```", section, re.S).group(1)
+    path = out / "readme_target_follower.py"
+    path.write_text(code)
+    return f"{path}:TargetFollower"
+
+
+FIELDS = ("method", "modalities", "openloop_frames", "l2_1s_m", "l2_2s_m", "l2_3s_m", "l2_mean_m",
+          "routes", "driving_score", "route_completion", "infraction_penalty", "agent_crashes")
+
+
+def write_outputs(out: Path, rows: list[dict], profile: str) -> None:
+    from ctxdrive_sumo.report import atomic_write_text
+    from ctxdrive_policy.plots import bar_chart
+    buf = io.StringIO()
+    w = csv.DictWriter(buf, fieldnames=FIELDS, lineterminator="\n")
+    w.writeheader()
+    for r in rows:
+        w.writerow({k: (f"{r.get(k):.3f}" if isinstance(r.get(k), float) else r.get(k, "")) for k in FIELDS})
+    atomic_write_text(out / "ablation.csv", buf.getvalue())
+    groups = [r["method"] for r in rows]
+    nan = float("nan")
+    panels = {"open-loop L2 mean (m)": {r["method"]: r.get("l2_mean_m", nan) for r in rows},
+              "driving score": {r["method"]: r.get("driving_score", nan) for r in rows},
+              "route completion (%)": {r["method"]: r.get("route_completion", nan) for r in rows},
+              "infraction penalty": {r["method"]: r.get("infraction_penalty", nan) for r in rows}}
+    bar_chart(out / "ablation.png", groups, panels, f"tiny policy, modality ablation ({profile} profile), "
+                                                    f"town05_short (never trained on)")
+    sys.stdout.write(buf.getvalue())
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--quick", action="store_true", help="the ~30 min profile")
+    ap.add_argument("--smoke", action="store_true", help="one route per town, one epoch: checks the pipeline")
+    ap.add_argument("--out", type=Path, help="output folder (default reports/ablation_<profile>)")
+    a = ap.parse_args(argv)
+    profile = "smoke" if a.smoke else "quick" if a.quick else "full"
+    p = PROFILES[profile]
+    out = a.out or REPO / "reports" / f"ablation_{profile}"
+    out.mkdir(parents=True, exist_ok=True)
+    t0 = time.perf_counter()
+    train_dir, held_dir = collect_data(out, p)
+    rows: list[dict] = []
+    cv = None
+    for setting in SETTINGS:
+        ckpt = train_setting(out, train_dir, setting, p)
+        model_row, cv = openloop(ckpt, held_dir)
+        cl = closed_loop(out, f"tiny_{setting}", "policy", p, ckpt)
+        rows.append({"method": f"tiny {setting}", "modalities": setting, "openloop_frames": model_row["frames"],
+                     **{k: model_row[k] for k in ("l2_1s_m", "l2_2s_m", "l2_3s_m", "l2_mean_m")},
+                     "routes": cl["routes"], "driving_score": cl["ds"], "route_completion": cl["rc"],
+                     "infraction_penalty": cl["ip"], "agent_crashes": cl["crashed"]})
+        log(f"tiny {setting}: L2 mean {model_row['l2_mean_m']:.3f} m, DS {cl['ds']:.1f}, RC {cl['rc']:.1f}")
+    rows.append({"method": "constant velocity", "modalities": "-", "openloop_frames": cv["frames"],
+                 **{k: cv[k] for k in ("l2_1s_m", "l2_2s_m", "l2_3s_m", "l2_mean_m")}})
+    for name, spec in (("expert", "expert"), ("target follower", target_follower(out))):
+        cl = closed_loop(out, name.replace(" ", "_"), spec, p)
+        rows.append({"method": name, "modalities": "privileged" if name == "expert" else "-",
+                     "routes": cl["routes"], "driving_score": cl["ds"], "route_completion": cl["rc"],
+                     "infraction_penalty": cl["ip"], "agent_crashes": cl["crashed"]})
+    write_outputs(out, rows, profile)
+    log(f"done in {(time.perf_counter() - t0) / 60:.1f} min: {out / 'ablation.csv'}, {out / 'ablation.png'}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
