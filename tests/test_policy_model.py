@@ -133,3 +133,20 @@ def test_bad_checkpoints_are_one_line_errors(tmp_path):
     with pytest.raises(UserError, match="weights do not fit") as info:
         load_checkpoint(tmp_path / "other.pt").build_model()
     assert "\n" not in str(info.value)
+
+
+def test_agent_refuses_a_checkpoint_whose_sensors_its_rig_cannot_render(tmp_path):
+    from dataclasses import replace
+
+    from ctxdrive_sumo.errors import AgentError
+    from ctxdrive_policy.agent import PolicyAgent
+    front_only = replace(preset_sensor_config("tiny"), cameras=preset_sensor_config("tiny").cameras[1:2])
+    path = save_checkpoint(tmp_path / "front.pt", ContextDriveNet(preset("tiny", "cameras")), front_only,
+                           TrainConfig(), {}, epoch=1)
+    with pytest.raises(AgentError, match="rgb_left, rgb_right that its sensor config cannot render"):
+        PolicyAgent().setup(str(path))
+    good = save_checkpoint(tmp_path / "good.pt", ContextDriveNet(preset("tiny", "bev")), preset_sensor_config("tiny"),
+                           TrainConfig(), {}, epoch=1)
+    agent = PolicyAgent()
+    agent.setup(str(good))
+    assert agent.sensors() == ["bev"] and agent.sensor_config() == preset_sensor_config("tiny")
