@@ -81,8 +81,12 @@ def import_routes(carla_routes: Path, net_path: Path, out_path: Path, town: str 
 LEADERBOARD_VEHICLES = {"Town01": 120, "Town02": 100, "Town03": 120, "Town04": 200, "Town05": 120,
                         "Town06": 150, "Town07": 110, "Town08": 180, "Town09": 300, "Town10HD": 120}
 DEFAULT_VEHICLES = 120
-#: a SUMO vehicle standing this long is moved on along its route (gridlocks never freeze the town)
-IMPORT_TIME_TO_TELEPORT_S = 30
+#: SUMO's gridlock rules for imported towns.  A vehicle standing this long at the front of a lane
+#: is moved on along its route; it must exceed the blocked criterion's 180 s, since SUMO would
+#: teleport the ego too (out of its route) ...
+IMPORT_TIME_TO_TELEPORT_S = 200
+#: ... and a vehicle that has stood this long behind one blocking a junction drives on.
+IMPORT_IGNORE_JUNCTION_BLOCKER_S = 20
 
 
 @dataclass(frozen=True)
@@ -132,10 +136,11 @@ def import_map(xodr: Path, out_dir: Path, name: str | None = None, vehicles: int
 
     The traffic is the Leaderboard's: a constant population (``vehicles``, default the
     Leaderboard's count for the town) present from t = 0 on routes that keep them driving for
-    an hour, pedestrians where the map has sidewalks, and a 30 s teleport rule against
-    gridlocks.  Everything is built in a temporary folder inside ``out_dir`` and moved into
-    place only when complete; on failure nothing is left behind.  The sumocfg has no ego routes
-    yet: import a Leaderboard route file with :func:`import_routes` into ``<name>.routes.xml``.
+    an hour, pedestrians where the map has sidewalks, and SUMO's gridlock rules (a vehicle
+    behind a junction blocker drives on after 20 s; one standing 200 s is teleported).
+    Everything is built in a temporary folder inside ``out_dir`` and moved into place only
+    when complete; on failure nothing is left behind.  The sumocfg has no ego routes yet:
+    import a Leaderboard route file with :func:`import_routes` into ``<name>.routes.xml``.
     """
     import shutil
     import tempfile
@@ -173,6 +178,8 @@ def _build_imported(xodr: Path, work: Path, name: str, vehicles: int, persons: i
     n_veh, note_veh = generate_population(net, veh, pop)
     n_per, note_per = generate_walkers(net, per, pop)
     cfg = work / f"{name}.sumocfg"
-    cfg.write_text(sumocfg_text(net.name, (veh.name, per.name), time_to_teleport_s=IMPORT_TIME_TO_TELEPORT_S),
-                   encoding="utf-8")
+    text = sumocfg_text(net.name, (veh.name, per.name), time_to_teleport_s=IMPORT_TIME_TO_TELEPORT_S)
+    teleport = f'<time-to-teleport value="{IMPORT_TIME_TO_TELEPORT_S}"/>'
+    text = text.replace(teleport, f'{teleport}\n        <ignore-junction-blocker value="{IMPORT_IGNORE_JUNCTION_BLOCKER_S}"/>')
+    cfg.write_text(text, encoding="utf-8")
     return (net, veh, per, cfg), (n_veh, n_per), tuple(n for n in (note_veh, note_per) if n)
