@@ -6,14 +6,15 @@
 Drives the same route (same seed, so the same traffic) as (a) ``sumo-eval`` runs the
 expert (monitor, reports), (b) ``sumo-collect`` with scene logs, (c) ``sumo-collect
 --render``; alternating a, b, c, a, b, c, ... ``--repeats`` times after one warm-up round,
-so the drift of a shared machine hits every side.  Each is timed from the route's start to
-the end of its ``on_route_end`` hooks (so writing the log and rendering the image folders
-count); set-up (map, scenario) is excluded on every side.  Prints simulated seconds per
-wall second of each, the ratios b / a and c / a (of the totals, with the range of the
-rounds' own ratios), the log's size per hour of driving, and the loader's throughput
-(frame sets of three cameras + BEV per second on one core: ``cv2.setNumThreads(1)``, numba
-one thread), labels only, perturbed, and beside them ``SensorSuite.render`` alone on the same
-frames (snapshots rebuilt beforehand): the loader's own cost is the difference.
+so the drift of a shared machine hits every side.  Each is timed over its tick loop and the
+route's end (the monitor's record, then the reports, or the scene log and the image folders,
+up to the end of the ``on_route_end`` hooks); SUMO's start is left out of the main figure on
+every side and printed beside it.  Prints simulated seconds per wall second of each, the
+ratios b / a and c / a (of the totals, with the range of the rounds' own ratios), the log's
+size per hour of driving, and the loader's throughput on one core (``cv2.setNumThreads(1)``,
+numba one thread; the modes alternate in blocks of 20 samples): frame sets of three cameras
++ BEV, labels only, perturbed frame sets, and ``SensorSuite.render`` alone on the same
+frames (snapshots rebuilt beforehand), so the loader's own cost is the difference.
 Targets: b >= 20x real time; loader >= 300 frame sets/s; log < 50 MB/h.
 """
 
@@ -34,20 +35,24 @@ REPO = Path(__file__).resolve().parents[1]
 
 
 class _RouteTimer(Callback):
-    """Wall time from on_route_start to the end of on_route_end (put it last in the hooks)."""
+    """Per route: the tick loop's wall time (``StepInfo.wall_time_s`` of the last tick: SUMO's
+    start and the ego's insertion excluded) plus the route's end (the monitor's record, the
+    reports or the scene log and image folders, up to the end of ``on_route_end``); put it
+    last in the hooks.  ``route_s`` also counts SUMO's start."""
 
     def __init__(self):
-        self.wall_s = 0.0
-        self.sim_s = 0.0
+        self.wall_s = self.sim_s = self.route_s = 0.0
 
     def on_route_start(self, route) -> None:
         self._t0 = time.perf_counter()
 
     def on_step(self, step) -> None:
-        self._sim = step.snapshot.time_s
+        self._sim, self._loop, self._last = step.snapshot.time_s, step.wall_time_s, time.perf_counter()
 
     def on_route_end(self, route, record) -> None:
-        self.wall_s += time.perf_counter() - self._t0
+        now = time.perf_counter()
+        self.wall_s += self._loop + (now - self._last)
+        self.route_s += now - self._t0
         self.sim_s += self._sim
 
 
@@ -81,32 +86,35 @@ def loader_rates(data: Path, samples: int, seed: int = 0) -> dict[str, float]:
     from ctxdrive_sumo.collect import Perturbation, SceneLogDataset
     cv2.setNumThreads(1)
     numba.set_num_threads(1)
-    rng = np.random.default_rng(seed)
-    out = {}
-    for label, kwargs, pert in (("frame sets (3 RGB + BEV)", {}, None), ("labels only", {"sensors": ()}, None),
-                                ("perturbed frame sets", {}, Perturbation(1.0, 5.0))):
-        ds = SceneLogDataset([data], include_failed=True, **kwargs)
-        order = rng.integers(0, len(ds), size=samples)
-        for r in range(len(ds.meta)):  # warm-up: each network's map, raster cache, compiled kernels
-            ds.sample(next(i for i in range(len(ds)) if ds.route_and_frame(i)[0] == r), pert)
-        t0 = time.perf_counter()
-        for i in order:
-            ds.sample(int(i), pert)
-        out[label] = samples / (time.perf_counter() - t0)
-    # the sensors alone on the same frames (snapshots rebuilt beforehand): what the loader adds is the rest
     from ctxdrive_sumo.collect.log import read_log
-    ds = SceneLogDataset([data], include_failed=True)
-    logs = {}
-    snaps = []
+    rng = np.random.default_rng(seed)
+    modes = {"frame sets (3 RGB + BEV)": (SceneLogDataset([data], include_failed=True), None),
+             "labels only": (SceneLogDataset([data], include_failed=True, sensors=()), None),
+             "perturbed frame sets": (SceneLogDataset([data], include_failed=True), Perturbation(1.0, 5.0))}
+    ds = modes["frame sets (3 RGB + BEV)"][0]
+    order = rng.integers(0, len(ds), size=samples).tolist()
+    for d, pert in modes.values():  # warm-up: each network's map, raster cache, compiled kernels
+        for r in range(len(d.meta)):
+            d.sample(next(i for i in range(len(d)) if d.route_and_frame(i)[0] == r), pert)
+    # the sensors alone on the same frames, snapshots rebuilt beforehand: the loader's own cost is the rest
+    logs, snaps = {}, []
     for i in order:
-        r, k = ds.route_and_frame(int(i))
+        r, k = ds.route_and_frame(i)
         log = logs.setdefault(r, read_log(ds._folders[r] / "log.npz"))
         snaps.append((ds.suite(r), log.snapshot(k, float(ds.meta[r]["step_length_s"]))))
-    t0 = time.perf_counter()
-    for suite, snap in snaps:
-        suite.render(snap)
-    out["SensorSuite.render alone, same frames"] = samples / (time.perf_counter() - t0)
-    return out
+    spent = dict.fromkeys([*modes, "SensorSuite.render alone, same frames"], 0.0)
+    block = 20  # the modes alternate in blocks, so a shared machine's drift hits all of them
+    for b in range(0, samples, block):
+        for label, (d, pert) in modes.items():
+            t0 = time.perf_counter()
+            for i in order[b:b + block]:
+                d.sample(i, pert)
+            spent[label] += time.perf_counter() - t0
+        t0 = time.perf_counter()
+        for suite, snap in snaps[b:b + block]:
+            suite.render(snap)
+        spent["SensorSuite.render alone, same frames"] += time.perf_counter() - t0
+    return {label: samples / t for label, t in spent.items()}
 
 
 def main(argv=None) -> None:
@@ -129,8 +137,9 @@ def main(argv=None) -> None:
         sim = rows["a sumo-eval"][0].sim_s
         print(f"{a.scenario.name} route {a.route_id}: {sim:.1f} s simulated, {a.repeats} round(s)")
         total = {k: sum(t.sim_s for t in v) / sum(t.wall_s for t in v) for k, v in rows.items()}
-        for key, rate in total.items():
-            print(f"  {key:<26} {rate:7.1f}x real time")
+        for key, v in rows.items():
+            with_start = sum(t.sim_s for t in v) / sum(t.route_s for t in v)
+            print(f"  {key:<26} {total[key]:7.1f}x real time ({with_start:.1f}x with SUMO's start)")
         for key in ("b sumo-collect", "c sumo-collect --render"):
             per = [(c.sim_s / c.wall_s) / (e.sim_s / e.wall_s) for c, e in zip(rows[key], rows["a sumo-eval"])]
             ratio = total[key] / total["a sumo-eval"]

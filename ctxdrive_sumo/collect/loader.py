@@ -93,6 +93,8 @@ class SceneLogDataset:
                  strict: bool = False):
         if isinstance(roots, (str, Path)):
             roots = [roots]
+        if isinstance(towns, str):
+            towns = [towns]
         self.sensor_names = tuple(sensors)
         self.sensor_config = sensor_config or SensorConfig()
         from ctxdrive_sumo.sensors.suite import sensor_names
