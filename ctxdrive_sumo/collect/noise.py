@@ -11,7 +11,6 @@ repetition), so the same run gives the same bursts.
 
 from __future__ import annotations
 
-import math
 import zlib
 from dataclasses import dataclass
 
@@ -94,5 +93,4 @@ class CollectionDriver(Agent):
         self.in_burst = True
         steer_off, pedal_off = self._offset
         pedal = clean.throttle - clean.brake + pedal_off  # one signed pedal: + throttle, - brake
-        return Control.clipped(steer=clean.steer + steer_off, throttle=max(pedal, 0.0),
-                               brake=max(-pedal, 0.0) if not math.isnan(pedal) else 0.0)
+        return Control.clipped(steer=clean.steer + steer_off, throttle=max(pedal, 0.0), brake=max(-pedal, 0.0))
