@@ -21,45 +21,67 @@ def _reason(exc: OSError) -> str:
     return exc.strerror or str(exc)
 
 
-def _dir_problem(path: Path, folder: str) -> str | None:
+def _missing(path: Path) -> list[Path]:
+    """The folders ``mkdir(parents=True)`` would create for ``path``, deepest first."""
+    missing = []
+    while not path.exists() and path != path.parent:
+        missing.append(path)
+        path = path.parent
+    return missing
+
+
+def _dir_problem(path: Path, folder: str, keep: bool) -> str | None:
     """Create ``path`` (parents too) when missing and probe it; the problem found, or None.
 
-    ``folder`` names the folder in the message ("the folder", "its folder X").
+    ``folder`` names the folder in the message ("the folder", "its folder X"). With ``keep``
+    False the folders created for the probe are removed again, so a check that passes, or
+    fails, leaves the file system as it was.
     """
     if path.exists() and not path.is_dir():
         return f"cannot use {folder}: it is a file, not a folder"
+    created = _missing(path)
     try:
-        path.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        return f"cannot create {folder}: {_reason(exc)}"
-    try:
-        fd, probe = tempfile.mkstemp(prefix=".write-probe-", dir=path)
-    except OSError as exc:
-        return f"cannot write into {folder}: {_reason(exc)}"
-    os.close(fd)
-    try:
-        os.unlink(probe)
-    except OSError as exc:
-        return f"cannot remove a file from {folder}: {_reason(exc)}"
-    return None
+        try:
+            path.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            return f"cannot create {folder}: {_reason(exc)}"
+        try:
+            fd, probe = tempfile.mkstemp(prefix=".write-probe-", dir=path)
+        except OSError as exc:
+            return f"cannot write into {folder}: {_reason(exc)}"
+        os.close(fd)
+        try:
+            os.unlink(probe)
+        except OSError as exc:
+            return f"cannot remove a file from {folder}: {_reason(exc)}"
+        return None
+    finally:
+        if not keep:
+            for made in created:
+                try:
+                    made.rmdir()
+                except OSError:  # never made, or something else wrote into it meanwhile
+                    pass
 
 
-def writable_dir(path: Path, option: str = "--out") -> Path:
+def writable_dir(path: Path, option: str = "--out", keep: bool = True) -> Path:
     """Create the folder ``path`` (parents too) if it is missing and prove it can be written into.
 
     Returns ``path``. Raises :class:`UserError` ``"{option} {path}: cannot ...: {reason}"`` when the
-    folder cannot be created, is a file, or does not take a new file.
+    folder cannot be created, is a file, or does not take a new file. With ``keep=False`` the
+    folders made for the check are removed again (for a command that creates them itself once
+    every other input has been checked, so that bad input leaves nothing behind).
     """
     path = Path(path)
-    problem = _dir_problem(path, "the folder")
+    problem = _dir_problem(path, "the folder", keep)
     if problem:
         raise UserError(f"{option} {path}: {problem}")
     return path
 
 
-def writable_file_parent(path: Path, option: str) -> Path:
+def writable_file_parent(path: Path, option: str, keep: bool = True) -> Path:
     """Prove that the output file ``path`` can be written: its folder is created and probed as by
-    :func:`writable_dir`, and ``path`` itself must not be a folder.
+    :func:`writable_dir` (``keep`` as there), and ``path`` itself must not be a folder.
 
     Returns ``path``. Raises :class:`UserError` ``"{option} {path}: cannot ...: {reason}"``, naming
     the file (the folder's problem is the reason).
@@ -67,7 +89,7 @@ def writable_file_parent(path: Path, option: str) -> Path:
     path = Path(path)
     if path.is_dir():
         raise UserError(f"{option} {path}: cannot write the file: it is a folder")
-    problem = _dir_problem(path.parent, f"its folder {path.parent}")
+    problem = _dir_problem(path.parent, f"its folder {path.parent}", keep)
     if problem:
         raise UserError(f"{option} {path}: {problem}")
     return path

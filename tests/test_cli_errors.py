@@ -156,3 +156,14 @@ def test_writable_dir_creates_parents_and_leaves_nothing(tmp_path):
     assert (tmp_path / "a" / "b").is_dir() and not any((tmp_path / "a" / "b").iterdir())
     assert writable_file_parent(tmp_path / "c" / "x.png", "--out") == tmp_path / "c" / "x.png"
     assert (tmp_path / "c").is_dir() and not any((tmp_path / "c").iterdir())
+    # keep=False: proved writable, then the folders made for the proof are gone again
+    writable_dir(tmp_path / "d" / "e", keep=False)
+    writable_file_parent(tmp_path / "a" / "f" / "x.png", "--out", keep=False)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a", "c"]
+    assert [p.name for p in (tmp_path / "a").iterdir()] == ["b"]
+
+
+def test_eval_bad_input_after_the_out_check_leaves_no_folder(cfg, tmp_path, capsys):
+    out = tmp_path / "new" / "run"
+    assert "agent file not found" in run([cfg, "--agent", tmp_path / "x.py:A", "--out", out], capsys)
+    assert not (tmp_path / "new").exists()
