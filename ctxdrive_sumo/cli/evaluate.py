@@ -148,7 +148,8 @@ def run(opts: EvalOptions) -> int:
     if opts.check:
         return check_routes(scenario, world, specs)
     plans = [plan_route(world, spec) for spec in specs]  # a bad route fails before anything runs
-    out_dir = writable_dir(opts.out or default_out_dir(scenario.name), "--out")  # and so does a bad --out
+    # and so does a bad --out; the folder itself is made by the report writer, once every input is checked
+    out_dir = writable_dir(opts.out or default_out_dir(scenario.name), "--out", keep=False)
     agent = create_agent(opts.agent, opts.agent_config)
     try:
         records = evaluate(opts, scenario, world, plans, agent, out_dir=out_dir)

@@ -64,9 +64,9 @@ def run(args) -> int:
     world = load_world(scenario.net_path, scenario.additional_files)
     plan = plan_route(world, spec)
     if args.video:
-        writable_file_parent(args.video, "--video")
+        writable_file_parent(args.video, "--video", keep=False)
     else:
-        writable_file_parent(args.out, "--out")
+        writable_file_parent(args.out, "--out", keep=False)
     agent = create_agent(args.agent)
     seed = args.seed if args.seed is not None else scenario.seed
     monitor = Monitor(world, plan, protocol_config("leaderboard-1.0"), scenario.step_length_s)
