@@ -56,7 +56,13 @@ def evaluate(opts, scenario: Scenario, world: WorldMap, plans: Sequence[RoutePla
     from ctxdrive_sumo.cli.progress import ProgressCallback, results_table
     from ctxdrive_sumo.report import RESULTS_JSON, ReportWriter, load_resume
 
-    process = choose_sumo_process(opts.sumo_process, opts.gui, opts.quiet, "sumo-eval")
+    workers = getattr(opts, "workers", 1)
+    max_ticks = getattr(opts, "max_ticks", None)
+    if workers > 1:
+        from ctxdrive_sumo.jobs import sumo_process_for
+        process = choose_sumo_process(sumo_process_for(opts.sumo_process, workers), opts.gui, opts.quiet, "sumo-eval")
+    else:
+        process = choose_sumo_process(opts.sumo_process, opts.gui, opts.quiet, "sumo-eval")
     protocol = protocol_config(opts.protocol)
     seed = opts.seed if opts.seed is not None else scenario.seed
     run = RunInfo(scenario=scenario.name, scenario_path=scenario.cfg_path, out_dir=Path(out_dir),
@@ -74,11 +80,25 @@ def evaluate(opts, scenario: Scenario, world: WorldMap, plans: Sequence[RoutePla
     callbacks: list[Callback] = [ReportWriter(run.out_dir, prior_records=previous, sensors=sensor_names)]
     if not opts.quiet:
         callbacks.append(ProgressCallback())
-    if opts.video:
+    if opts.video and workers == 1:  # with workers, each job process writes its routes' videos
         from ctxdrive_sumo.sensors.debug import VideoWriterCallback
         callbacks.append(VideoWriterCallback(run.out_dir / "videos"))
     callbacks.extend(extra_callbacks)
+    config = EpisodeConfig(gui=opts.gui, sumo_process=process, max_ticks=max_ticks)
+    if workers > 1:
+        new = _evaluate_parallel(opts, scenario, world, plans, run, config, callbacks, done, workers)
+    else:
+        new = _evaluate_here(scenario, world, plans, agent, run, protocol, sensor_names, config, callbacks, done)
+    # a route run again (a stale record of an old run folder) replaces its previous record
+    records = sorted({r.key: r for r in [*previous, *new]}.values(), key=lambda r: r.index)
+    if not opts.quiet:
+        print(results_table(records))
+        print(f"reports: {run.out_dir}", file=sys.stderr)
+    return records
 
+
+def _evaluate_here(scenario, world, plans, agent, run, protocol, sensor_names, config, callbacks, done) -> list:
+    """The routes driven one after another in this process; returns the new records."""
     make_sensors = None
     if sensor_names:
         from ctxdrive_sumo.sensors.suite import SensorSuite
@@ -86,13 +106,17 @@ def evaluate(opts, scenario: Scenario, world: WorldMap, plans: Sequence[RoutePla
         sensor_config = getattr(agent, "sensor_config", lambda: None)()
         make_sensors = lambda w: SensorSuite(w, sensor_names, sensor_config)  # noqa: E731
 
-    new = run_routes(run, scenario, world, plans, agent,
-                     make_monitor=lambda w, plan: Monitor(w, plan, protocol, scenario.step_length_s),
-                     make_sensors=make_sensors, callbacks=callbacks,
-                     config=EpisodeConfig(gui=opts.gui, sumo_process=process), done=done, finalize=finalize_record)
-    # a route run again (a stale record of an old run folder) replaces its previous record
-    records = sorted({r.key: r for r in [*previous, *new]}.values(), key=lambda r: r.index)
-    if not opts.quiet:
-        print(results_table(records))
-        print(f"reports: {run.out_dir}", file=sys.stderr)
-    return records
+    return run_routes(run, scenario, world, plans, agent,
+                      make_monitor=lambda w, plan: Monitor(w, plan, protocol, scenario.step_length_s),
+                      make_sensors=make_sensors, callbacks=callbacks, config=config, done=done,
+                      finalize=finalize_record)
+
+
+def _evaluate_parallel(opts, scenario, world, plans, run, config, callbacks, done, workers: int) -> list:
+    """The routes driven by ``workers`` job processes (jobs.py); the callbacks run here."""
+    from ctxdrive_sumo.jobs import EvalJobSetup, run_routes_parallel, torch_threads
+    setup = EvalJobSetup(scenario_cfg=scenario.cfg_path, routes_path=scenario.routes_path, run=run,
+                         agent_spec=opts.agent, agent_config=opts.agent_config, episode=config,
+                         video_dir=run.out_dir / "videos" if opts.video else None,
+                         torch_threads=torch_threads(workers))
+    return [r.record for r in run_routes_parallel(run, world, plans, setup, workers, callbacks, done)]

@@ -191,20 +191,37 @@ def run_routes(run: RunInfo, scenario: Scenario, world: WorldMap, plans: Sequenc
     records = []
     sensor_suite = make_sensors(world) if make_sensors is not None else None
     _call(callbacks, "on_run_start", run)
-    index = 0
-    for rep in range(run.repetitions):
-        for plan in plans:
-            index += 1
-            if (plan.route_id, rep) in done:
-                continue
-            monitor = make_monitor(world, plan)
-            route = RouteStart(run=run, route_id=plan.route_id, repetition=rep, index=index - 1, plan=plan,
-                               world=world, timeout_s=monitor.timeout_s)
-            _call(callbacks, "on_route_start", route)
-            outcome = run_episode(scenario, world, route, agent, monitor, sensor_suite, callbacks, config,
-                                  seed=run.seed + rep)
-            record = finalize(route, outcome)
-            records.append(record)
-            _call(callbacks, "on_route_end", route, record)
+    for plan, rep, index in planned_jobs(run, plans, done):
+        _, record = drive_route(run, scenario, world, plan, rep, index, agent, make_monitor(world, plan),
+                                sensor_suite, callbacks, config, finalize)
+        records.append(record)
     _call(callbacks, "on_run_end", run, records)
     return records
+
+
+def planned_jobs(run: RunInfo, plans: Sequence[RoutePlan],
+                 done: set[tuple[str, int]] = frozenset()) -> list[tuple[RoutePlan, int, int]]:
+    """The (plan, repetition, index) of every (route, repetition) not in ``done``, in run order;
+    ``index`` is the position in the run (repetition-major, all routes of a repetition in turn)."""
+    jobs = []
+    for rep in range(run.repetitions):
+        for i, plan in enumerate(plans):
+            if (plan.route_id, rep) not in done:
+                jobs.append((plan, rep, rep * len(plans) + i))
+    return jobs
+
+
+def drive_route(run: RunInfo, scenario: Scenario, world: WorldMap, plan: RoutePlan, repetition: int, index: int,
+                agent, monitor, sensor_suite, callbacks: Sequence[Callback], config: EpisodeConfig,
+                finalize: Callable[[RouteStart, RouteOutcome], object]) -> tuple[RouteStart, object]:
+    """One job: drive repetition ``repetition`` of ``plan`` (SUMO seed ``run.seed + repetition``),
+    with ``on_route_start`` / ``on_step`` / ``on_route_end`` to ``callbacks``; returns the route and
+    its finalized record."""
+    route = RouteStart(run=run, route_id=plan.route_id, repetition=repetition, index=index, plan=plan,
+                       world=world, timeout_s=monitor.timeout_s)
+    _call(callbacks, "on_route_start", route)
+    outcome = run_episode(scenario, world, route, agent, monitor, sensor_suite, callbacks, config,
+                          seed=run.seed + repetition)
+    record = finalize(route, outcome)
+    _call(callbacks, "on_route_end", route, record)
+    return route, record

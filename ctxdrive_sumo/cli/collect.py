@@ -36,6 +36,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--sumo-process", default="auto", choices=("auto", "worker", "in-process"),
                    help="where SUMO runs (as sumo-eval)")
     p.add_argument("--max-ticks", type=int, help=argparse.SUPPRESS)  # smoke runs: cut every route
+    p.add_argument("--workers", type=int, default=1,
+                   help="job processes driving routes side by side, one SUMO each (default 1; as sumo-eval)")
     p.add_argument("-q", "--quiet", action="store_true", help="no progress bars, no summary")
     return p
 
@@ -50,7 +52,8 @@ def parse_options(argv: list[str]):
         raise UserError(f"--route-ids: {exc}") from None
     return CollectOptions(scenarios=tuple(a.scenarios), out=a.out, route_ids=ids, repetitions=a.repetitions,
                           seed=a.seed, hz=a.hz, horizon=a.horizon, render=a.render, noise=a.noise, quiet=a.quiet,
-                          sumo_process=a.sumo_process, max_ticks=a.max_ticks)
+                          sumo_process=a.sumo_process, max_ticks=a.max_ticks,
+                          workers=a.workers)
 
 
 def summary_main(argv: list[str]) -> int:
@@ -87,12 +90,16 @@ def run(argv: list[str]) -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
+    from ctxdrive_sumo.jobs import JobProcessDied
     argv = sys.argv[1:] if argv is None else list(argv)
     try:
         return run(argv)
     except UserError as exc:
         print(f"{PROG}: error: {exc}", file=sys.stderr)
         return 2
+    except JobProcessDied as exc:
+        print(f"{PROG}: error: {exc} (run the same command again to continue)", file=sys.stderr)
+        return 1
     except KeyboardInterrupt:
         print(f"{PROG}: interrupted; finished routes are saved (run the same command again to continue)",
               file=sys.stderr)

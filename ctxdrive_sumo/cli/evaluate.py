@@ -41,10 +41,17 @@ class EvalOptions:
     video: bool
     quiet: bool
     sumo_process: str = "auto"
+    workers: int = 1
+    max_ticks: int | None = None  # stop every route after this many ticks (tests, smoke runs)
 
     def __post_init__(self):
         if self.repetitions < 1:
             raise UserError("--repetitions must be at least 1")
+        if self.workers != 1:
+            from ctxdrive_sumo.jobs import check_workers
+            check_workers(self.workers)
+            if self.gui:
+                raise UserError("--gui shows one simulation: use it with --workers 1")
         if self.resume and self.out is None:
             raise UserError("--resume needs --out DIR: the folder of the run to continue")
 
@@ -70,6 +77,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--sumo-process", default="auto", choices=("auto", "worker", "in-process"),
                    help="where SUMO runs: a C++ worker process on a second core (faster), this process, "
                         "or auto: the worker where it can run (default)")
+    p.add_argument("--workers", type=int, default=1,
+                   help="job processes driving routes side by side, one SUMO each (default 1)")
+    p.add_argument("--max-ticks", type=int, help=argparse.SUPPRESS)  # smoke runs: cut every route
     p.add_argument("--check", action="store_true", help="plan and describe the routes without driving them")
     p.add_argument("--video", action="store_true", help="write an MP4 per route (BEV + cameras) into the run folder")
     p.add_argument("-q", "--quiet", action="store_true", help="no progress bars, no table")
@@ -87,7 +97,8 @@ def parse_options(argv: list[str] | None) -> EvalOptions:
         raise UserError("--checkpoint is shorthand for --agent-config: give one of them")
     return EvalOptions(scenario=a.scenario, routes=a.routes, route_ids=ids, repetitions=a.repetitions, seed=a.seed,
                        out=a.out, agent=a.agent, agent_config=a.checkpoint or a.agent_config, protocol=a.protocol,
-                       resume=a.resume, gui=a.gui, check=a.check, video=a.video, quiet=a.quiet, sumo_process=a.sumo_process)
+                       resume=a.resume, gui=a.gui, check=a.check, video=a.video, quiet=a.quiet, sumo_process=a.sumo_process,
+                       workers=a.workers, max_ticks=a.max_ticks)
 
 
 def select_routes(specs, route_ids, source: Path):
@@ -161,11 +172,15 @@ def run(opts: EvalOptions) -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
+    from ctxdrive_sumo.jobs import JobProcessDied
     try:
         return run(parse_options(argv))
     except UserError as exc:
         print(f"sumo-eval: error: {exc}", file=sys.stderr)
         return 2
+    except JobProcessDied as exc:
+        print(f"sumo-eval: error: {exc} (continue with --resume)", file=sys.stderr)
+        return 1
     except KeyboardInterrupt:
         print("sumo-eval: interrupted; finished routes are saved (continue with --resume)", file=sys.stderr)
         return 130

@@ -48,10 +48,14 @@ class CollectOptions:
     quiet: bool = False
     sumo_process: str = "auto"
     max_ticks: int | None = None  # stop each route after this many ticks (tests, smoke runs)
+    workers: int = 1  # job processes driving routes side by side (jobs.py)
 
     def __post_init__(self):
         if not self.scenarios:
             raise UserError("give at least one scenario (.sumocfg)")
+        if self.workers != 1:
+            from ctxdrive_sumo.jobs import check_workers
+            check_workers(self.workers)
         if self.repetitions < 1:
             raise UserError("--repetitions must be at least 1")
         if not 0 < self.hz <= 20:
@@ -167,7 +171,9 @@ def _collect_scenario(opts: CollectOptions, out: Path, scenario, world, plans, e
     from ctxdrive_sumo.monitor import Monitor, protocol_config
     from ctxdrive_sumo.runner import EpisodeConfig, run_routes
 
-    process = choose_sumo_process(opts.sumo_process, False, opts.quiet, "sumo-collect")
+    from ctxdrive_sumo.jobs import sumo_process_for
+    process = choose_sumo_process(sumo_process_for(opts.sumo_process, opts.workers), False, opts.quiet,
+                                  "sumo-collect")
     protocol = protocol_config("leaderboard-1.0")
     seed = opts.seed if opts.seed is not None else scenario.seed
     scenario_dir = out / scenario.name
@@ -183,6 +189,9 @@ def _collect_scenario(opts: CollectOptions, out: Path, scenario, world, plans, e
             "step_length_s": scenario.step_length_s, "hz": opts.hz, "every_ticks": every, "horizon": opts.horizon,
             "noise": asdict(NoiseConfig(opts.noise)), "context_radius_m": config.context_radius_m,
             "package_version": __version__}
+    if opts.workers > 1:  # the recorder runs in the job processes
+        return _collect_parallel(opts, scenario, world, plans, run, config, scenario_dir, every, meta, done,
+                                 extra_callbacks)
     driver = CollectionDriver(noise=NoiseConfig(opts.noise))
     render = None
     if opts.render:
@@ -202,6 +211,25 @@ def _collect_scenario(opts: CollectOptions, out: Path, scenario, world, plans, e
     if done and not opts.quiet:
         print(f"sumo-collect: {scenario.name}: {len(done)} finished route(s) kept", file=sys.stderr)
     return recorder.finished
+
+
+def _collect_parallel(opts: CollectOptions, scenario, world, plans, run, config, scenario_dir: Path, every: int,
+                      meta: dict, done: set, extra_callbacks: Sequence[Callback]) -> list[dict]:
+    """The routes of one scenario driven and recorded by ``opts.workers`` job processes (jobs.py);
+    ``extra_callbacks`` and the progress see each route as it ends."""
+    from ctxdrive_sumo.cli.progress import ProgressCallback
+    from ctxdrive_sumo.jobs import CollectJobSetup, run_routes_parallel
+    setup = CollectJobSetup(scenario_cfg=scenario.cfg_path, run=run, episode=config, scenario_dir=scenario_dir,
+                            every_ticks=every, meta=meta, noise=opts.noise,
+                            render_horizon=opts.horizon if opts.render else None)
+    callbacks = [*extra_callbacks, *(() if opts.quiet else (ProgressCallback(),))]
+    try:
+        results = run_routes_parallel(run, world, plans, setup, opts.workers, callbacks, done)
+    except OSError as exc:  # a full or vanished output folder: one line, finished routes stay
+        raise UserError(f"--out {opts.out}: cannot write the data: {exc.strerror or exc}") from None
+    if done and not opts.quiet:
+        print(f"sumo-collect: {scenario.name}: {len(done)} finished route(s) kept", file=sys.stderr)
+    return [r.extra for r in results]
 
 
 __all__ = ["CollectOptions", "DatasetError", "collect", "every_ticks", "finished_routes"]

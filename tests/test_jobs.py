@@ -1,0 +1,105 @@
+"""``--workers N``: jobs in spawned processes give the reports of one process; bad values are refused."""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+import pytest
+
+from ctxdrive_sumo.cli.evaluate import main
+from ctxdrive_sumo.errors import UserError
+from ctxdrive_sumo.jobs import MAX_WORKERS_PER_CORE, check_workers, sumo_process_for, usable_cores
+from ctxdrive_sumo.report import verify_run
+
+REPO = Path(__file__).resolve().parents[1]
+SHORT = REPO / "scenarios" / "town05_short.sumocfg"
+WALL_COLUMNS = {"wall_time_s"}
+
+
+def rows_without_wall_time(path: Path) -> list[dict[str, str]]:
+    with path.open(newline="") as f:
+        return [{k: v for k, v in row.items() if k not in WALL_COLUMNS} for row in csv.DictReader(f)]
+
+
+def test_workers_2_gives_the_reports_of_workers_1(tmp_path):
+    """Four jobs (two routes x two repetitions) on two processes: a process drives more than one job,
+    so what one route leaves in a process (agent, sensors, caches) must not change the next record,
+    and records that end out of order must land in run order."""
+    args = [str(SHORT), "--route-ids", "1,2", "--repetitions", "2", "--max-ticks", "240", "-q"]
+    one, two = tmp_path / "one", tmp_path / "two"
+    assert main([*args, "--out", str(one)]) == 0
+    assert main([*args, "--out", str(two), "--workers", "2"]) == 0
+    for run in (one, two):
+        verify_run(run)  # the means recompute from routes.csv
+    rows = rows_without_wall_time(one / "routes.csv")
+    assert [(r["route_id"], r["repetition"], r["seed"]) for r in rows] == [
+        ("1", "0", rows[0]["seed"]), ("2", "0", rows[0]["seed"]),
+        ("1", "1", str(int(rows[0]["seed"]) + 1)), ("2", "1", str(int(rows[0]["seed"]) + 1))]
+    assert any(float(r["route_completion"]) > 0 for r in rows)  # the routes were driven, not only started
+    assert rows_without_wall_time(two / "routes.csv") == rows
+    assert (two / "infractions.csv").read_text() == (one / "infractions.csv").read_text()
+    assert (two / "summary.csv").read_text() == (one / "summary.csv").read_text()
+
+
+@pytest.mark.parametrize("value", ["0", "-1", str(MAX_WORKERS_PER_CORE * usable_cores() + 1)])
+def test_bad_workers_exit_2(tmp_path, capsys, value):
+    out = tmp_path / "run"
+    assert main([str(SHORT), "--route-ids", "1", "--out", str(out), "--workers", value]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("sumo-eval: error: --workers must lie in 1..")
+    assert not out.exists()  # nothing written
+
+
+def test_gui_with_workers_is_refused(capsys):
+    assert main([str(SHORT), "--gui", "--workers", "2"]) == 2
+    assert "--gui shows one simulation" in capsys.readouterr().err
+
+
+def test_check_workers_and_auto_sumo_process():
+    cores = usable_cores()
+    assert check_workers(1) == 1 and check_workers(MAX_WORKERS_PER_CORE * cores) == MAX_WORKERS_PER_CORE * cores
+    with pytest.raises(UserError):
+        check_workers(0)
+    assert sumo_process_for("auto", 1) == "auto"  # one job: the worker where it can run
+    assert sumo_process_for("auto", max(2, (cores + 1) // 2)) == "in-process"
+    assert sumo_process_for("worker", 2 * cores) == "worker"  # asked for: kept
+
+
+
+def test_collect_workers_2_writes_the_logs_of_workers_1(tmp_path, small_dataset):
+    """sumo-collect --workers 2 over the two town01 routes of the shared small data set (collected
+    with one process): the same log arrays, and the same meta.json but for the wall time and the
+    relative paths."""
+    import json
+
+    import numpy as np
+
+    from ctxdrive_sumo.cli.collect import main as collect_main
+    name = "town01_train_tiny"
+    out = tmp_path / "two"
+    assert collect_main([str(REPO / "scenarios" / f"{name}.sumocfg"), "--out", str(out), "--route-ids", "1,4",
+                         "--workers", "2", "-q"]) == 0
+    one_dir, two_dir = small_dataset / name / name, out / name
+    folders = sorted(p.name for p in one_dir.iterdir() if p.is_dir())
+    assert folders == sorted(p.name for p in two_dir.iterdir() if p.is_dir()) == ["route1_rep0", "route4_rep0"]
+    for folder in folders:
+        metas = [json.loads((d / folder / "meta.json").read_text()) for d in (one_dir, two_dir)]
+        for m in metas:  # the wall time, and the paths relative to each data folder, differ
+            m.pop("wall_time_s")
+            for entry in (m["scenario_file"], m["network"], *m["additional"]):
+                entry.pop("relpath")
+        assert metas[0] == metas[1] and metas[0]["frames"] > 0
+        with np.load(one_dir / folder / "log.npz") as a, np.load(two_dir / folder / "log.npz") as b:
+            assert sorted(a.files) == sorted(b.files)
+            for key in a.files:
+                np.testing.assert_array_equal(a[key], b[key], err_msg=f"{folder}: {key}")
+
+
+def test_collect_bad_workers_exit_2(tmp_path, capsys):
+    from ctxdrive_sumo.cli.collect import main as collect_main
+    out = tmp_path / "data"
+    assert collect_main([str(REPO / "scenarios" / "town01_train_tiny.sumocfg"), "--out", str(out),
+                         "--workers", "0"]) == 2
+    assert capsys.readouterr().err.startswith("sumo-collect: error: --workers must lie in 1..")
+    assert not out.exists()
