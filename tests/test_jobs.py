@@ -103,3 +103,37 @@ def test_collect_bad_workers_exit_2(tmp_path, capsys):
                          "--workers", "0"]) == 2
     assert capsys.readouterr().err.startswith("sumo-collect: error: --workers must lie in 1..")
     assert not out.exists()
+
+
+TORCH_AGENT = '''
+import os
+from pathlib import Path
+
+import torch
+
+from ctxdrive_sumo.agents.expert import ExpertAgent
+
+
+class ThreadsAgent(ExpertAgent):
+    """The expert, writing its process's torch thread count when a route starts."""
+
+    def setup(self, config_path):
+        self.folder = Path(config_path).parent
+
+    def set_route(self, route):
+        (self.folder / f"threads_{os.getpid()}.txt").write_text(str(torch.get_num_threads()))
+        super().set_route(route)
+'''
+
+
+def test_job_processes_share_the_cores_among_torch_threads(tmp_path):
+    pytest.importorskip("torch")
+    from ctxdrive_sumo.jobs import torch_threads
+    agent = tmp_path / "threads_agent.py"
+    agent.write_text(TORCH_AGENT)
+    config = tmp_path / "agent.cfg"
+    config.write_text("")
+    assert main([str(SHORT), "--route-ids", "1,2", "--max-ticks", "20", "-q", "--out", str(tmp_path / "run"),
+                 "--workers", "2", "--agent", f"{agent}:ThreadsAgent", "--agent-config", str(config)]) == 0
+    counts = [int(p.read_text()) for p in tmp_path.glob("threads_*.txt")]
+    assert counts and set(counts) == {torch_threads(2)}
