@@ -16,7 +16,6 @@ from __future__ import annotations
 import json
 import os
 import sys
-import tempfile
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Sequence
@@ -26,6 +25,7 @@ from ctxdrive_sumo.collect.log import DatasetError
 from ctxdrive_sumo.collect.recorder import META_NAME, SceneRecorder, file_sha256, route_folder_name
 from ctxdrive_sumo.errors import UserError
 from ctxdrive_sumo.hooks import Callback
+from ctxdrive_sumo.paths import writable_dir
 from ctxdrive_sumo.report import atomic_write_text
 
 DATASET_JSON = "dataset.json"
@@ -115,19 +115,8 @@ def finished_routes(scenario_dir: Path) -> set[tuple[str, int]]:
 
 
 def _out_dir(out: Path) -> Path:
-    """``--out`` checked before any driving: created if missing, provably writable (a temp file
-    is made and removed)."""
-    out = Path(out)
-    try:
-        if out.exists() and not out.is_dir():
-            raise UserError(f"--out {out}: cannot use the folder: it is a file, not a folder")
-        out.mkdir(parents=True, exist_ok=True)
-        fd, probe = tempfile.mkstemp(prefix=".write-probe-", dir=out)
-        os.close(fd)
-        os.unlink(probe)
-    except OSError as exc:
-        raise UserError(f"--out {out}: cannot write into the folder: {exc.strerror or exc}") from None
-    return out
+    """``--out`` checked before any driving: created if missing, provably writable."""
+    return writable_dir(Path(out), "--out")
 
 
 def _file_entry(path: Path, out: Path) -> dict:
