@@ -9,6 +9,7 @@ import pytest
 
 from ctxdrive_sumo.cli.evaluate import main
 from ctxdrive_sumo.errors import UserError
+from ctxdrive_sumo.hooks import Callback
 from ctxdrive_sumo.jobs import MAX_WORKERS_PER_CORE, check_workers, sumo_process_for, usable_cores
 from ctxdrive_sumo.report import verify_run
 
@@ -25,7 +26,8 @@ def rows_without_wall_time(path: Path) -> list[dict[str, str]]:
 def test_workers_2_gives_the_reports_of_workers_1(tmp_path):
     """Four jobs (two routes x two repetitions) on two processes: a process drives more than one job,
     so what one route leaves in a process (agent, sensors, caches) must not change the next record,
-    and records that end out of order must land in run order."""
+    and records that end out of order must land in run order.  A parallel run stopped by Ctrl-C
+    resumes (in parallel) to the same reports."""
     args = [str(SHORT), "--route-ids", "1,2", "--repetitions", "2", "--max-ticks", "240", "-q"]
     one, two = tmp_path / "one", tmp_path / "two"
     assert main([*args, "--out", str(one)]) == 0
@@ -37,9 +39,37 @@ def test_workers_2_gives_the_reports_of_workers_1(tmp_path):
         ("1", "0", rows[0]["seed"]), ("2", "0", rows[0]["seed"]),
         ("1", "1", str(int(rows[0]["seed"]) + 1)), ("2", "1", str(int(rows[0]["seed"]) + 1))]
     assert any(float(r["route_completion"]) > 0 for r in rows)  # the routes were driven, not only started
-    assert rows_without_wall_time(two / "routes.csv") == rows
-    assert (two / "infractions.csv").read_text() == (one / "infractions.csv").read_text()
-    assert (two / "summary.csv").read_text() == (one / "summary.csv").read_text()
+    three = tmp_path / "three"  # a parallel run stopped after its first record, then resumed
+    with pytest.raises(KeyboardInterrupt):
+        evaluate_with(StopAfterFirstRoute(), [*args, "--out", str(three), "--workers", "2"])
+    assert len(rows_without_wall_time(three / "routes.csv")) == 1
+    assert main([*args, "--out", str(three), "--workers", "2", "--resume"]) == 0
+    for run in (two, three):
+        assert rows_without_wall_time(run / "routes.csv") == rows
+        assert (run / "infractions.csv").read_text() == (one / "infractions.csv").read_text()
+        assert (run / "summary.csv").read_text() == (one / "summary.csv").read_text()
+
+
+class StopAfterFirstRoute(Callback):
+    """Ctrl-C right after the first record is written (the report writer's callback runs first)."""
+
+    def on_route_end(self, route, record) -> None:
+        raise KeyboardInterrupt
+
+
+def evaluate_with(callback: Callback, argv: list[str]) -> None:
+    """sumo-eval's run with one more callback (what the CLI does, less its error handling)."""
+    from ctxdrive_sumo.agents.loader import create_agent
+    from ctxdrive_sumo.cli.evaluate import parse_options, select_routes
+    from ctxdrive_sumo.evaluation import evaluate
+    from ctxdrive_sumo.routes import plan_route
+    from ctxdrive_sumo.scenario import load_scenario
+    from ctxdrive_sumo.world.map import load_world
+    opts = parse_options(argv)
+    scenario = load_scenario(opts.scenario)
+    world = load_world(scenario.net_path, scenario.additional_files)
+    plans = [plan_route(world, s) for s in select_routes(scenario.read_routes(), opts.route_ids, opts.scenario)]
+    evaluate(opts, scenario, world, plans, create_agent(opts.agent), opts.out, extra_callbacks=[callback])
 
 
 @pytest.mark.parametrize("value", ["0", "-1", str(MAX_WORKERS_PER_CORE * usable_cores() + 1)])
