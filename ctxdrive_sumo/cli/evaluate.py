@@ -78,7 +78,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="where SUMO runs: a C++ worker process on a second core (faster), this process, "
                         "or auto: the worker where it can run (default)")
     p.add_argument("--workers", type=int, default=1,
-                   help="job processes driving routes side by side, one SUMO each (default 1)")
+                   help="job processes driving routes side by side, one SUMO each (default 1); with "
+                        "N >= cores/2, --sumo-process auto runs SUMO in-process")
     p.add_argument("--max-ticks", type=int, help=argparse.SUPPRESS)  # smoke runs: cut every route
     p.add_argument("--check", action="store_true", help="plan and describe the routes without driving them")
     p.add_argument("--video", action="store_true", help="write an MP4 per route (BEV + cameras) into the run folder")
