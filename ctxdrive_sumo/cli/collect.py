@@ -36,7 +36,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--sumo-process", default="auto", choices=("auto", "worker", "in-process"),
                    help="where SUMO runs (as sumo-eval)")
     p.add_argument("--max-ticks", type=int, help=argparse.SUPPRESS)  # smoke runs: cut every route
-    p.add_argument("--workers", type=int, default=1,
+    p.add_argument("--workers", type=int, default=1, metavar="N",
                    help="job processes driving routes side by side, one SUMO each (default 1; as sumo-eval)")
     p.add_argument("-q", "--quiet", action="store_true", help="no progress bars, no summary")
     return p

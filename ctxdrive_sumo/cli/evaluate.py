@@ -77,7 +77,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--sumo-process", default="auto", choices=("auto", "worker", "in-process"),
                    help="where SUMO runs: a C++ worker process on a second core (faster), this process, "
                         "or auto: the worker where it can run (default)")
-    p.add_argument("--workers", type=int, default=1,
+    p.add_argument("--workers", type=int, default=1, metavar="N",
                    help="job processes driving routes side by side, one SUMO each (default 1); with "
                         "N >= cores/2, --sumo-process auto runs SUMO in-process")
     p.add_argument("--max-ticks", type=int, help=argparse.SUPPRESS)  # smoke runs: cut every route
