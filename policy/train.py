@@ -120,6 +120,18 @@ def _data_summary(roots: Sequence[Path], logs, split_note: str) -> dict:
             "frames": len(logs), "split": split_note, "meta": json.loads(json.dumps(logs.meta))}
 
 
+def _resumed(out: Path, resume: bool):
+    """The checkpoint to continue (``--resume``), or None for a new run in an unused folder."""
+    last = out / "last.pt"
+    if resume:
+        if not last.exists():
+            raise UserError(f"{out}: no last.pt to resume from")
+        return load_checkpoint(last)
+    if last.exists():
+        raise UserError(f"{out}: already holds a training run; continue it with --resume or pick another --out")
+    return None
+
+
 def train(roots: Sequence[str | Path], out: str | Path, model_cfg: ModelConfig, sensor_cfg: SensorConfig,
           cfg: TrainConfig, resume: bool = False, pretrained: str | Path | None = None,
           progress: bool = True, epochs: int | None = None) -> Path:
@@ -129,17 +141,11 @@ def train(roots: Sequence[str | Path], out: str | Path, model_cfg: ModelConfig, 
     given ones are ignored.
     """
     out = Path(out)
-    last = out / "last.pt"
-    ckpt = None
-    if resume:
-        ckpt = load_checkpoint(last) if last.exists() else None
-        if ckpt is None:
-            raise UserError(f"{out}: no last.pt to resume from")
+    ckpt = _resumed(out, resume)
+    if ckpt is not None:
         model_cfg, sensor_cfg, cfg = ckpt.model_config, ckpt.sensor_config, ckpt.train_config
         if epochs is not None:
             cfg = replace(cfg, epochs=epochs)
-    elif last.exists():
-        raise UserError(f"{out}: already holds a training run; continue it with --resume or pick another --out")
     torch.manual_seed(cfg.seed)
     np.random.seed(cfg.seed)
     torch.set_num_threads(cfg.threads or default_threads(1 if cfg.workers else 0))
@@ -165,10 +171,20 @@ def train(roots: Sequence[str | Path], out: str | Path, model_cfg: ModelConfig, 
         scheduler.load_state_dict(ckpt.scheduler)
         history, start = list(ckpt.history), ckpt.epoch
     model.to(device)
-    bar = Progress(enabled=progress)
     if progress:
         print(f"sumo-train: {len(train_idx)} training / {len(val_idx)} validation frames ({note}); "
               f"{model_cfg.name} {model_cfg.backbone} {model_cfg.modalities} on {device}", file=sys.stderr)
+    _fit(model, logs, train_idx, val_idx, out, sensor_cfg, cfg, data, optimizer, scheduler, history, start,
+         device, Progress(enabled=progress))
+    if not (out / "best.pt").exists():
+        save_checkpoint(out / "best.pt", model, sensor_cfg, cfg, data, cfg.epochs, history=history)
+    return out / "best.pt"
+
+
+def _fit(model, logs, train_idx, val_idx, out: Path, sensor_cfg, cfg: TrainConfig, data: dict, optimizer,
+         scheduler, history: list, start: int, device, bar: Progress) -> None:
+    """Epochs ``start`` .. ``cfg.epochs``: train, validate, log, checkpoint (last.pt each, best.pt on
+    a lower validation L1, or each epoch without validation)."""
     train_ds = FrameDataset(logs, train_idx, cfg, augment=cfg.augment_prob > 0)
     val_ds = FrameDataset(logs, val_idx, cfg, augment=False)
     out.mkdir(parents=True, exist_ok=True)
@@ -184,11 +200,8 @@ def train(roots: Sequence[str | Path], out: str | Path, model_cfg: ModelConfig, 
                "train_samples": n_tr, "val_samples": n_va, "epoch_time_s": dt, "samples_per_s": (n_tr + n_va) / dt}
         history.append(row)
         bar.epoch(row)
-        save_checkpoint(last, model, sensor_cfg, cfg, data, epoch + 1, optimizer, scheduler, history)
+        save_checkpoint(out / "last.pt", model, sensor_cfg, cfg, data, epoch + 1, optimizer, scheduler, history)
         if not math.isfinite(va_l1) or va_l1 < best:
             best = va_l1 if math.isfinite(va_l1) else best
             save_checkpoint(out / "best.pt", model, sensor_cfg, cfg, data, epoch + 1, history=history)
         _write_log(out, history)
-    if not (out / "best.pt").exists():
-        save_checkpoint(out / "best.pt", model, sensor_cfg, cfg, data, cfg.epochs, history=history)
-    return out / "best.pt"
