@@ -29,8 +29,6 @@ import csv
 import io
 import json
 import math
-import os
-import tempfile
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any, Iterable, Sequence
@@ -43,6 +41,7 @@ from ctxdrive_sumo.monitor.config import protocol_config
 from ctxdrive_sumo.monitor.events import LB1_KEYS, EventType
 from ctxdrive_sumo.monitor.metrics import DEFAULT_METRICS, route_success
 from ctxdrive_sumo.monitor.record import RouteRecord
+from ctxdrive_sumo.paths import atomic_write_text
 from ctxdrive_sumo.monitor.scoring import (
     CI_COLUMNS, UNAVAILABLE, Summary, defined_mean, summarise, summary_rows,
 )
@@ -77,23 +76,6 @@ LB1_LABELS = ("Avg. driving score", "Avg. route completion", "Avg. infraction pe
 #: The order of results.json ``values`` 4-12 (LB1 keys).
 LB1_VALUE_KEYS = ("collisions_pedestrian", "collisions_vehicle", "collisions_layout", "red_light", "stop_infraction",
                   "outside_route_lanes", "route_dev", "route_timeout", "vehicle_blocked")
-
-
-# -- atomic files ---------------------------------------------------------------------------
-def atomic_write_text(path: Path, text: str) -> None:
-    """Write ``text`` to ``path`` via a temp file in the same folder and ``os.replace``."""
-    path = Path(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="") as f:
-            f.write(text)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
 
 
 def _csv_text(header: Sequence[str], rows: Iterable[Sequence[Any]]) -> str:

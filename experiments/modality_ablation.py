@@ -127,7 +127,7 @@ FIELDS = ("method", "modalities", "openloop_frames", "l2_1s_m", "l2_2s_m", "l2_3
 
 
 def write_outputs(out: Path, rows: list[dict], profile: str) -> None:
-    from ctxdrive_sumo.report import atomic_write_text
+    from ctxdrive_sumo.paths import atomic_write_text
     from ctxdrive_policy.plots import bar_chart
     buf = io.StringIO()
     w = csv.DictWriter(buf, fieldnames=FIELDS, lineterminator="\n")

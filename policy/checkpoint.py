@@ -19,14 +19,13 @@ UserError naming the file.
 
 from __future__ import annotations
 
-import os
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
 import torch
 
 from ctxdrive_sumo.errors import UserError
+from ctxdrive_sumo.paths import atomic_write
 from ctxdrive_sumo.sensors.config import SensorConfig
 from ctxdrive_policy.config import (ModelConfig, TrainConfig, model_config_from_dict, sensor_config_from_dict,
                                     sensor_config_to_dict, to_dict, train_config_from_dict)
@@ -82,17 +81,7 @@ def save_checkpoint(path: str | Path, model: ContextDriveNet, sensor_config: Sen
         "history": list(history or []),
     }
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "wb") as f:
-            torch.save(payload, f)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    return path
+    return atomic_write(path, lambda f: torch.save(payload, f))
 
 
 def load_checkpoint(path: str | Path) -> Checkpoint:

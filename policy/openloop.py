@@ -20,7 +20,7 @@ from typing import Sequence
 import numpy as np
 import torch
 
-from ctxdrive_sumo.report import atomic_write_text
+from ctxdrive_sumo.paths import atomic_write_text
 from ctxdrive_policy.checkpoint import load_checkpoint
 from ctxdrive_policy.config import TrainConfig
 from ctxdrive_policy.data import FrameDataset, model_inputs, open_logs, worker_init

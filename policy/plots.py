@@ -5,13 +5,13 @@ Both write PNGs atomically (temp file in the same folder, then os.replace).
 
 from __future__ import annotations
 
-import os
-import tempfile
 from pathlib import Path
 from typing import Sequence
 
 import cv2
 import numpy as np
+
+from ctxdrive_sumo.paths import atomic_write
 
 COLOURS = [(180, 119, 31), (14, 127, 255), (44, 160, 44), (40, 39, 214), (189, 103, 148), (75, 86, 140),
            (194, 119, 227), (127, 127, 127)]  # BGR, the tab10 palette
@@ -23,11 +23,7 @@ def _write_png(path: Path, img: np.ndarray) -> Path:
     ok, buf = cv2.imencode(".png", img)
     if not ok:
         raise RuntimeError(f"{path}: PNG encoding failed")
-    fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp", dir=path.parent)
-    with os.fdopen(fd, "wb") as f:
-        f.write(buf.tobytes())
-    os.replace(tmp, path)
-    return path
+    return atomic_write(path, lambda f: f.write(buf.tobytes()))
 
 
 def _text(img, s, xy, scale=0.45, colour=(0, 0, 0)):

@@ -22,7 +22,7 @@ import numpy as np
 import torch
 
 from ctxdrive_sumo.errors import UserError
-from ctxdrive_sumo.report import atomic_write_text
+from ctxdrive_sumo.paths import atomic_write_text
 from ctxdrive_sumo.sensors.config import SensorConfig
 from ctxdrive_policy.checkpoint import load_checkpoint, save_checkpoint
 from ctxdrive_policy.config import ModelConfig, TrainConfig

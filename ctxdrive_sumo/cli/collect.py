@@ -57,7 +57,7 @@ def parse_options(argv: list[str]):
 
 
 def summary_main(argv: list[str]) -> int:
-    from ctxdrive_sumo.collect.log import atomic_write_bytes
+    from ctxdrive_sumo.paths import atomic_write
     from ctxdrive_sumo.collect.summary import SUMMARY_PNG, histogram_png, summarize
     p = argparse.ArgumentParser(prog=f"{PROG} summary", description="summarize a sumo-collect data folder")
     p.add_argument("data_dir", type=Path)
@@ -69,7 +69,7 @@ def summary_main(argv: list[str]) -> int:
     png = a.png or a.data_dir / SUMMARY_PNG
     ok, data = cv2.imencode(".png", histogram_png(s))
     try:
-        atomic_write_bytes(png, lambda f: f.write(data.tobytes()))
+        atomic_write(png, lambda f: f.write(data.tobytes()))
     except OSError as exc:
         raise UserError(f"--png {png}: cannot write the file: {exc.strerror or exc}") from None
     print(f"histograms: {png}")

@@ -31,8 +31,6 @@ Arrays (F frames, A actor rows over all frames, L light rows):
 
 from __future__ import annotations
 
-import os
-import tempfile
 import zipfile
 from dataclasses import dataclass
 from functools import cached_property
@@ -42,6 +40,7 @@ import numpy as np
 
 from ctxdrive_sumo.control import Control
 from ctxdrive_sumo.errors import UserError
+from ctxdrive_sumo.paths import atomic_write
 from ctxdrive_sumo.sim.snapshot import Actors, EgoState, WorldSnapshot
 
 LOG_FORMAT = 1
@@ -132,23 +131,6 @@ class LogBuilder:
                 "tls": arr(self.tls, np.int32, 2), "strings": strings}
 
 
-def atomic_write_bytes(path: Path, write) -> None:
-    """Call ``write(file)`` on a temp file in ``path``'s folder, fsync it and ``os.replace`` it onto
-    ``path``: a kill leaves the old file or the new one, never half a file."""
-    path = Path(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "wb") as f:
-            write(f)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-
-
 def _write_npz(f, arrays: dict[str, np.ndarray]) -> None:
     """What ``np.savez_compressed`` writes, with a fixed timestamp per member (numpy stamps the
     time of writing), so equal arrays give equal bytes."""
@@ -163,7 +145,7 @@ def _write_npz(f, arrays: dict[str, np.ndarray]) -> None:
 def write_log(path: Path, arrays: dict[str, np.ndarray]) -> None:
     """Write a scene log atomically (a deflated ``.npz`` that ``np.load`` reads; equal arrays
     give equal bytes)."""
-    atomic_write_bytes(path, lambda f: _write_npz(f, arrays))
+    atomic_write(path, lambda f: _write_npz(f, arrays))
 
 
 @dataclass(frozen=True, eq=False)

@@ -21,7 +21,7 @@ from ctxdrive_sumo.collect.log import (FLAG_JUNCTION, FLAG_LIGHT, FLAG_NOISE, FL
                                        LOG_FORMAT, LogBuilder, write_log)
 from ctxdrive_sumo.collect.noise import CollectionDriver
 from ctxdrive_sumo.hooks import Callback, RouteStart, StepInfo
-from ctxdrive_sumo.report import atomic_write_text
+from ctxdrive_sumo.paths import atomic_write_text
 
 LOG_NAME = "log.npz"
 META_NAME = "meta.json"

@@ -26,7 +26,7 @@ from ctxdrive_sumo.collect.recorder import META_NAME, SceneRecorder, file_sha256
 from ctxdrive_sumo.errors import UserError
 from ctxdrive_sumo.hooks import Callback
 from ctxdrive_sumo.paths import writable_dir
-from ctxdrive_sumo.report import atomic_write_text
+from ctxdrive_sumo.paths import atomic_write_text
 
 DATASET_JSON = "dataset.json"
 DATASET_FORMAT = 1

@@ -6,14 +6,13 @@ only x, y, z of each waypoint are read (as the Leaderboard 1.0 parser does).
 
 from __future__ import annotations
 
-import os
-import tempfile
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import numpy as np
 
 from ctxdrive_sumo.errors import ScenarioError
+from ctxdrive_sumo.paths import atomic_write
 from ctxdrive_sumo.routes.plan import RouteSpec
 
 
@@ -65,7 +64,4 @@ def write_routes(path: str | Path, routes: list[RouteSpec], yaws_deg: list[np.nd
             ET.SubElement(elem, "waypoint", x=f"{x:.3f}", y=f"{y:.3f}", z=f"{z:.3f}",
                           pitch="0.0", roll="0.0", yaw=f"{yaw:.3f}")
     ET.indent(root, space="   ")
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    with os.fdopen(fd, "wb") as f:
-        ET.ElementTree(root).write(f, encoding="UTF-8", xml_declaration=True)
-    os.replace(tmp, path)
+    atomic_write(path, lambda f: ET.ElementTree(root).write(f, encoding="UTF-8", xml_declaration=True))

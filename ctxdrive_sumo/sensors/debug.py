@@ -7,8 +7,6 @@ height with a text band below; missing sensors are shown as grey tiles.
 
 from __future__ import annotations
 
-import os
-import tempfile
 from pathlib import Path
 from typing import Mapping, Sequence
 
@@ -17,6 +15,7 @@ import numpy as np
 
 from ctxdrive_sumo.frames import box_corners
 from ctxdrive_sumo.hooks import Callback, RouteStart, StepInfo
+from ctxdrive_sumo.paths import atomic_write
 from ctxdrive_sumo.sensors.bev import world_to_bev_px
 from ctxdrive_sumo.sensors.classes import BEV_PALETTE, colorize
 from ctxdrive_sumo.sensors.config import SensorConfig
@@ -76,15 +75,7 @@ def write_png(path: str | Path, image_rgb: np.ndarray) -> Path:
     ok, data = cv2.imencode(".png", np.ascontiguousarray(image))
     if not ok:
         raise OSError(f"cannot encode PNG for {path}")
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name, suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(data.tobytes())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    return path
+    return atomic_write(path, lambda f: f.write(data.tobytes()))
 
 
 def step_text(step: StepInfo, events_so_far: Sequence[str]) -> list[str]:

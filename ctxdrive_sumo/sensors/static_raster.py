@@ -15,14 +15,13 @@ painted lowest first, so a bridge covers the street under it (top-down view).
 from __future__ import annotations
 
 import math
-import os
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
 import cv2
 import numpy as np
 
+from ctxdrive_sumo.paths import atomic_write
 from ctxdrive_sumo.sensors.classes import BevClass
 from ctxdrive_sumo.sensors.config import RasterConfig
 from ctxdrive_sumo.sensors.geometry import dash_pieces, end_frame, offset_polyline, strip_polygon
@@ -211,17 +210,8 @@ def cache_path(world: WorldMap, cfg: RasterConfig, cache_dir: Path) -> Path:
 
 def _write_atomic(path: Path, raster: StaticRaster) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name, suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            np.savez_compressed(f, classes=raster.classes,
-                                frame=np.array([raster.x_min_m, raster.y_max_m, raster.m_per_px]))
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    atomic_write(path, lambda f: np.savez_compressed(
+        f, classes=raster.classes, frame=np.array([raster.x_min_m, raster.y_max_m, raster.m_per_px])))
 
 
 class _StaleCache(Exception):
