@@ -16,10 +16,10 @@ from typing import ClassVar, Iterable
 
 import numpy as np
 
-from ctxdrive_sumo.errors import UserError
 from ctxdrive_sumo.monitor.config import ProtocolConfig
 from ctxdrive_sumo.monitor.events import Event, EventType, penalty_factor
 from ctxdrive_sumo.monitor.lane_index import LaneIndex
+from ctxdrive_sumo.monitor.registry import Registry
 from ctxdrive_sumo.routes import RoutePlan
 from ctxdrive_sumo.sim.snapshot import WorldSnapshot
 from ctxdrive_sumo.world.map import WorldMap
@@ -144,27 +144,10 @@ class Criterion(ABC):
 
 
 #: name -> criterion class.  Fill it only through :func:`register`.
-CRITERIA: dict[str, type[Criterion]] = {}
-
-
-def register(cls: type[Criterion]) -> type[Criterion]:
-    """Class decorator: add a criterion under ``cls.name``; a second class with the same name is an error."""
-    name = getattr(cls, "name", None)
-    if not isinstance(name, str) or not name:
-        raise TypeError(f"{cls.__name__} needs a non-empty class attribute 'name'")
-    if name in CRITERIA:
-        raise ValueError(f"criterion name {name!r} is already registered by {CRITERIA[name].__name__}")
-    CRITERIA[name] = cls
-    return cls
+CRITERIA: Registry = Registry("criterion", "criteria")
+register = CRITERIA.register
 
 
 def build_criteria(names: Iterable[str], ctx: RouteContext) -> tuple[Criterion, ...]:
     """Instantiate criteria by name, in the order given; unknown or repeated names are errors."""
-    names = tuple(names)
-    unknown = [n for n in names if n not in CRITERIA]
-    if unknown:
-        raise UserError(f"unknown criteria {', '.join(map(repr, unknown))}; known: {', '.join(CRITERIA)}")
-    dupes = sorted({n for n in names if names.count(n) > 1})
-    if dupes:
-        raise UserError(f"criteria listed twice: {', '.join(map(repr, dupes))}")
-    return tuple(CRITERIA[n](ctx) for n in names)
+    return tuple(cls(ctx) for cls in CRITERIA.classes(names))

@@ -15,9 +15,9 @@ from abc import ABC, abstractmethod
 from dataclasses import dataclass, fields
 from typing import ClassVar, Iterable, Sequence
 
-from ctxdrive_sumo.errors import UserError
 from ctxdrive_sumo.monitor.criteria.base import RouteContext
 from ctxdrive_sumo.monitor.events import Event
+from ctxdrive_sumo.monitor.registry import Registry
 from ctxdrive_sumo.sim.snapshot import WorldSnapshot
 
 
@@ -99,27 +99,10 @@ class Metric(ABC):
 
 
 #: name -> metric class.  Fill it only through :func:`register`.
-METRICS: dict[str, type[Metric]] = {}
-
-
-def register(cls: type[Metric]) -> type[Metric]:
-    """Class decorator: add a metric under ``cls.name``; a second class with the same name is an error."""
-    name = getattr(cls, "name", None)
-    if not isinstance(name, str) or not name:
-        raise TypeError(f"{cls.__name__} needs a non-empty class attribute 'name'")
-    if name in METRICS:
-        raise ValueError(f"metric name {name!r} is already registered by {METRICS[name].__name__}")
-    METRICS[name] = cls
-    return cls
+METRICS: Registry = Registry("metric", "metrics")
+register = METRICS.register
 
 
 def build_metrics(names: Iterable[str], ctx: RouteContext, config: MetricConfig) -> tuple[Metric, ...]:
     """Instantiate metrics by name, in the order given; unknown or repeated names are errors."""
-    names = tuple(names)
-    unknown = [n for n in names if n not in METRICS]
-    if unknown:
-        raise UserError(f"unknown metrics {', '.join(map(repr, unknown))}; known: {', '.join(METRICS)}")
-    dupes = sorted({n for n in names if names.count(n) > 1})
-    if dupes:
-        raise UserError(f"metrics listed twice: {', '.join(map(repr, dupes))}")
-    return tuple(METRICS[n](ctx, config) for n in names)
+    return tuple(cls(ctx, config) for cls in METRICS.classes(names))
