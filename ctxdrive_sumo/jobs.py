@@ -23,17 +23,13 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Callable, Sequence
 
-from ctxdrive_sumo.errors import UserError
+from ctxdrive_sumo.errors import JobProcessDied, UserError
 from ctxdrive_sumo.hooks import Callback, RouteStart, RunInfo
 
-if TYPE_CHECKING:  # the CLIs import this module early (JobProcessDied); the runner comes when jobs run
+if TYPE_CHECKING:  # the runner is imported when jobs run
     from ctxdrive_sumo.runner import EpisodeConfig
 
 MAX_WORKERS_PER_CORE = 4
-
-
-class JobProcessDied(RuntimeError):
-    """A job process ended without returning its job (killed, out of memory)."""
 
 
 def usable_cores() -> int:

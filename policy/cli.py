@@ -14,7 +14,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from ctxdrive_sumo.errors import UserError
+from ctxdrive_sumo.errors import UserError, run_command
 
 INSTALL = 'needs torch: pip install -e ".[policy]"'
 
@@ -95,14 +95,7 @@ def _openloop(argv) -> int:
 def _main(prog: str, fn, argv) -> int:
     if not _has_torch(prog):
         return 2
-    try:
-        return fn(argv)
-    except UserError as exc:
-        print(f"{prog}: error: {exc}", file=sys.stderr)
-        return 2
-    except KeyboardInterrupt:
-        print(f"{prog}: interrupted", file=sys.stderr)
-        return 130
+    return run_command(prog, lambda: fn(argv))
 
 
 def train_main(argv: list[str] | None = None) -> int:

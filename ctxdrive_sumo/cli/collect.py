@@ -14,7 +14,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from ctxdrive_sumo.errors import UserError
+from ctxdrive_sumo.errors import UserError, run_command
 
 PROG = "sumo-collect"
 
@@ -90,17 +90,5 @@ def run(argv: list[str]) -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from ctxdrive_sumo.jobs import JobProcessDied
     argv = sys.argv[1:] if argv is None else list(argv)
-    try:
-        return run(argv)
-    except UserError as exc:
-        print(f"{PROG}: error: {exc}", file=sys.stderr)
-        return 2
-    except JobProcessDied as exc:
-        print(f"{PROG}: error: {exc} (run the same command again to continue)", file=sys.stderr)
-        return 1
-    except KeyboardInterrupt:
-        print(f"{PROG}: interrupted; finished routes are saved (run the same command again to continue)",
-              file=sys.stderr)
-        return 130
+    return run_command(PROG, lambda: run(argv), "run the same command again to continue")

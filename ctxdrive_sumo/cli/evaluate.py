@@ -17,7 +17,7 @@ from dataclasses import dataclass
 from datetime import datetime, timezone
 from pathlib import Path
 
-from ctxdrive_sumo.errors import UserError
+from ctxdrive_sumo.errors import UserError, run_command
 
 DEFAULT_REPORTS = Path("reports")
 
@@ -173,15 +173,4 @@ def run(opts: EvalOptions) -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from ctxdrive_sumo.jobs import JobProcessDied
-    try:
-        return run(parse_options(argv))
-    except UserError as exc:
-        print(f"sumo-eval: error: {exc}", file=sys.stderr)
-        return 2
-    except JobProcessDied as exc:
-        print(f"sumo-eval: error: {exc} (continue with --resume)", file=sys.stderr)
-        return 1
-    except KeyboardInterrupt:
-        print("sumo-eval: interrupted; finished routes are saved (continue with --resume)", file=sys.stderr)
-        return 130
+    return run_command("sumo-eval", lambda: run(parse_options(argv)), "continue with --resume")

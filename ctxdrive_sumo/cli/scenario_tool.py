@@ -16,10 +16,9 @@ Subcommands (one function each, so others can be added beside them):
 from __future__ import annotations
 
 import argparse
-import sys
 from pathlib import Path
 
-from ctxdrive_sumo.errors import UserError
+from ctxdrive_sumo.errors import UserError, run_command
 from ctxdrive_sumo.paths import writable_dir, writable_file_parent
 
 
@@ -130,8 +129,4 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
-    try:
-        return args.func(args)
-    except UserError as exc:
-        print(f"sumo-scenario: error: {exc}", file=sys.stderr)
-        return 2
+    return run_command("sumo-scenario", lambda: args.func(args))

@@ -11,10 +11,9 @@ Drives the route with the agent (the expert by default) and writes, at sim time
 from __future__ import annotations
 
 import argparse
-import sys
 from pathlib import Path
 
-from ctxdrive_sumo.errors import UserError
+from ctxdrive_sumo.errors import UserError, run_command
 from ctxdrive_sumo.hooks import Callback, RouteStart, RunInfo, StepInfo
 
 
@@ -97,8 +96,4 @@ def run(args) -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
-    try:
-        return run(build_parser().parse_args(argv))
-    except UserError as exc:
-        print(f"sumo-view: error: {exc}", file=sys.stderr)
-        return 2
+    return run_command("sumo-view", lambda: run(build_parser().parse_args(argv)))
