@@ -24,7 +24,7 @@ import numpy as np
 
 from ctxdrive_sumo.collect.labels import Perturbation, label_valid, noisy_labels, target_point, waypoints
 from ctxdrive_sumo.collect.log import FLAG_NOISE, DatasetError, SceneLog, read_log
-from ctxdrive_sumo.collect.recorder import META_NAME, file_sha256
+from ctxdrive_sumo.collect.recorder import META_NAME, log_matches_meta
 from ctxdrive_sumo.sensors.config import SensorConfig
 
 DEFAULT_SENSORS = ("rgb_left", "rgb_front", "rgb_right", "bev")
@@ -134,7 +134,7 @@ class SceneLogDataset:
             except (ValueError, KeyError, TypeError) as exc:
                 raise DatasetError(meta_path, f"not a scene-log meta.json ({type(exc).__name__}: {exc})") from None
             log = read_log(log_path)
-            if log_path.stat().st_size != meta.get("log_bytes") or file_sha256(log_path) != meta.get("log_sha256"):
+            if not log_matches_meta(log_path, meta):
                 raise DatasetError(log_path, "scene log does not match its meta.json (size or sha256)")
             if len(log) != meta.get("frames"):
                 raise DatasetError(log_path, f"scene log has {len(log)} frames, meta.json says {meta.get('frames')}")

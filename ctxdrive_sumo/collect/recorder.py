@@ -10,7 +10,6 @@ image folders if asked, and last ``meta.json`` (atomically): a route folder with
 
 from __future__ import annotations
 
-import hashlib
 import json
 import math
 import shutil
@@ -21,7 +20,7 @@ from ctxdrive_sumo.collect.log import (FLAG_JUNCTION, FLAG_LIGHT, FLAG_NOISE, FL
                                        LOG_FORMAT, LogBuilder, write_log)
 from ctxdrive_sumo.collect.noise import CollectionDriver
 from ctxdrive_sumo.hooks import Callback, RouteStart, StepInfo
-from ctxdrive_sumo.paths import atomic_write_text
+from ctxdrive_sumo.paths import atomic_write_text, file_sha256
 
 LOG_NAME = "log.npz"
 META_NAME = "meta.json"
@@ -32,12 +31,10 @@ def route_folder_name(route_id: str, repetition: int) -> str:
     return f"route{route_id}_rep{repetition}"
 
 
-def file_sha256(path: Path) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for block in iter(lambda: f.read(1 << 20), b""):
-            h.update(block)
-    return h.hexdigest()
+def log_matches_meta(log_path: Path, meta: dict) -> bool:
+    """Whether the scene log at ``log_path`` has the size and sha256 its ``meta.json`` recorded
+    (a route counts as finished only then)."""
+    return log_path.stat().st_size == meta.get("log_bytes") and file_sha256(log_path) == meta.get("log_sha256")
 
 
 def route_failed(record) -> tuple[bool, str]:

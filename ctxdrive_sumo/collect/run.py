@@ -22,11 +22,10 @@ from typing import Sequence
 
 from ctxdrive_sumo import __version__
 from ctxdrive_sumo.collect.log import DatasetError
-from ctxdrive_sumo.collect.recorder import META_NAME, SceneRecorder, file_sha256, route_folder_name
+from ctxdrive_sumo.collect.recorder import META_NAME, SceneRecorder, log_matches_meta, route_folder_name
 from ctxdrive_sumo.errors import UserError
 from ctxdrive_sumo.hooks import Callback
-from ctxdrive_sumo.paths import writable_dir
-from ctxdrive_sumo.paths import atomic_write_text
+from ctxdrive_sumo.paths import atomic_write_text, file_sha256, writable_dir
 
 DATASET_JSON = "dataset.json"
 DATASET_FORMAT = 1
@@ -106,7 +105,7 @@ def finished_routes(scenario_dir: Path) -> set[tuple[str, int]]:
         try:
             meta = json.loads(meta_path.read_text(encoding="utf-8"))
             log = meta_path.parent / meta["log"]
-            if log.stat().st_size != meta["log_bytes"] or file_sha256(log) != meta["log_sha256"]:
+            if not log_matches_meta(log, meta):
                 continue  # a damaged log: the route is driven again
             done.add((str(meta["route_id"]), int(meta["repetition"])))
         except (OSError, ValueError, KeyError, TypeError):

@@ -7,7 +7,6 @@ metres); see :mod:`ctxdrive_sumo.frames`.
 
 from __future__ import annotations
 
-import hashlib
 import math
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
@@ -19,6 +18,7 @@ import shapely
 import sumolib
 
 from ctxdrive_sumo.errors import ScenarioError
+from ctxdrive_sumo.paths import file_sha256
 
 #: The vehicle class of the ego; "drivable" means "allows this class".
 EGO_VCLASS = "passenger"
@@ -236,14 +236,6 @@ class WorldMap:
 
 
 # ------------------------------------------------------------------------------------------
-def file_sha256(path: Path) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for chunk in iter(lambda: f.read(1 << 20), b""):
-            h.update(chunk)
-    return h.hexdigest()
-
-
 def _parse_lat_lon_ref(proj: str) -> tuple[float, float]:
     """+lat_0= / +lon_0= from a proj string, as the Leaderboard reads the OpenDRIVE geoReference."""
     lat, lon = DEFAULT_LAT_REF, DEFAULT_LON_REF
