@@ -30,13 +30,14 @@ def _has_torch(prog: str) -> bool:
 
 
 def train_parser() -> argparse.ArgumentParser:
+    from ctxdrive_policy.config import BACKBONES
     p = argparse.ArgumentParser(prog="sumo-train", description="Train the paper's network on sumo-collect logs.")
     p.add_argument("data", nargs="+", type=Path, help="data folders written by sumo-collect")
     p.add_argument("--out", type=Path, required=True, help="run folder (checkpoints, train_log.csv, loss_curve.png)")
     p.add_argument("--config", default="paper", choices=("paper", "tiny"),
                    help="paper: ResNet-34, 256x256 inputs; tiny: ResNet-10, 64x64 inputs (CPU)")
     p.add_argument("--modalities", default="both", choices=("both", "cameras", "bev"))
-    p.add_argument("--backbone", choices=("resnet34", "resnet18", "resnet10"), help="override the config's")
+    p.add_argument("--backbone", choices=BACKBONES, help="override the config's")
     p.add_argument("--horizon", type=int, help="waypoints to predict (default 4; 6 gives L2 at 3 s)")
     p.add_argument("--epochs", type=int, help="default 100 (with --resume: the run's, or extend it to this)")
     p.add_argument("--batch-size", type=int, default=64)

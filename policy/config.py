@@ -24,7 +24,7 @@ from ctxdrive_sumo.sensors.config import BevConfig, CameraConfig, RasterConfig, 
 CAMERA_SENSORS = ("rgb_left", "rgb_front", "rgb_right")
 MODALITIES = {"cameras": CAMERA_SENSORS, "bev": ("bev",), "both": CAMERA_SENSORS + ("bev",)}
 SLOTS = CAMERA_SENSORS + ("bev",)  # the fixed order of the four 400-feature slots of the 40x40 grid
-BACKBONES = ("resnet34", "resnet18", "resnet10")
+BACKBONES = ("resnet34", "resnet18", "resnet10", "shufflenet05")
 BEV_CLASSES = 9  # ctxdrive_sumo.sensors.classes.BevClass ids 0..8
 
 
@@ -34,9 +34,11 @@ class ModelConfig:
 
     Attributes:
         name: preset name (``paper``, ``tiny``) kept in checkpoints.
-        backbone: ``resnet34`` (paper), ``resnet18``, or ``resnet10`` (torchvision's ResNet class
-            with BasicBlock and one block per stage; torchvision fixes BasicBlock widths at 64-512,
-            so the tiny config narrows by depth and input size, not by width).
+        backbone: ``resnet34`` (paper), ``resnet18``, ``resnet10`` (torchvision's ResNet class
+            with BasicBlock and one block per stage; torchvision fixes BasicBlock widths at 64-512)
+            or ``shufflenet05`` (torchvision's ShuffleNet V2 x0.5, the ``tiny`` default: at 64 x 64
+            a training step of the four-backbone network is ~1.9x faster than with ``resnet10``
+            on one CPU core, which decides how much a CPU experiment can learn).
         modalities: ``cameras``, ``bev`` or ``both``; a missing modality's 400 slots are zeros,
             so every setting has the same transformer and decoder.
         features_per_modality: linear output per backbone (400; four make 1600 = 40 x 40).
@@ -106,7 +108,7 @@ def tiny_sensor_config() -> SensorConfig:
 
 PRESETS = {
     "paper": ModelConfig(),
-    "tiny": ModelConfig(name="tiny", backbone="resnet10", depth=2),
+    "tiny": ModelConfig(name="tiny", backbone="shufflenet05", depth=2),
 }
 
 

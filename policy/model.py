@@ -2,7 +2,8 @@
 
 Shapes (B = batch, T = horizon), for both presets::
 
-    per modality: image -> torchvision ResNet (fc removed) -> (B, 512) -> linear -> (B, 400)
+    per modality: image -> torchvision backbone (fc removed) -> (B, 512) -> linear -> (B, 400)
+                  (``tiny``: ShuffleNet V2 x0.5, (B, 1024) -> linear -> (B, 400))
     4 slots (left, front, right, bev; a missing modality is zeros) -> (B, 1600) -> (B, 1, 40, 40)
     4x4 patches, linear embedding -> (B, 100, 16) + position embedding + velocity embedding
     pre-norm transformer blocks -> (B, 100, 16) -> sum over tokens -> context (B, 16)
@@ -23,7 +24,7 @@ from pathlib import Path
 
 import torch
 from torch import nn
-from torchvision.models import resnet18, resnet34
+from torchvision.models import resnet18, resnet34, shufflenet_v2_x0_5
 from torchvision.models.resnet import BasicBlock, ResNet
 
 from ctxdrive_sumo.errors import UserError
@@ -31,19 +32,30 @@ from ctxdrive_policy.config import BEV_CLASSES, SLOTS, ModelConfig
 
 IMAGENET_MEAN = (0.485, 0.456, 0.406)
 IMAGENET_STD = (0.229, 0.224, 0.225)
-FEATURES = 512  # the last stage of a BasicBlock ResNet
+FEATURES = {"resnet34": 512, "resnet18": 512, "resnet10": 512, "shufflenet05": 1024}  # pooled backbone output
+FIRST_CONV = {"shufflenet05": "conv1.0.weight"}  # state-dict key of the first convolution (others: conv1.weight)
 
 
-def make_backbone(name: str, in_channels: int = 3) -> ResNet:
-    """A torchvision ResNet with ``fc`` replaced by Identity: (B, C, H, W) -> (B, 512)."""
-    if name == "resnet34":
-        net = resnet34(weights=None)
-    elif name == "resnet18":
-        net = resnet18(weights=None)
-    else:  # resnet10: torchvision's ResNet class, one BasicBlock per stage
-        net = ResNet(BasicBlock, [1, 1, 1, 1])
-    if in_channels != 3:
-        net.conv1 = nn.Conv2d(in_channels, 64, kernel_size=7, stride=2, padding=3, bias=False)
+def make_backbone(name: str, in_channels: int = 3) -> nn.Module:
+    """A torchvision backbone with ``fc`` replaced by Identity: (B, C, H, W) -> (B, FEATURES[name]).
+
+    ``resnet34`` / ``resnet18``: torchvision's models; ``resnet10``: torchvision's ResNet class with
+    one BasicBlock per stage; ``shufflenet05``: torchvision's ShuffleNet V2 x0.5 (its global
+    average pool over the 1024-channel last stage is built in).
+    """
+    if name == "shufflenet05":
+        net = shufflenet_v2_x0_5(weights=None)
+        if in_channels != 3:
+            net.conv1[0] = nn.Conv2d(in_channels, 24, kernel_size=3, stride=2, padding=1, bias=False)
+    else:
+        if name == "resnet34":
+            net = resnet34(weights=None)
+        elif name == "resnet18":
+            net = resnet18(weights=None)
+        else:  # resnet10: torchvision's ResNet class, one BasicBlock per stage
+            net = ResNet(BasicBlock, [1, 1, 1, 1])
+        if in_channels != 3:
+            net.conv1 = nn.Conv2d(in_channels, 64, kernel_size=7, stride=2, padding=3, bias=False)
     net.fc = nn.Identity()
     return net
 
@@ -112,7 +124,7 @@ class ContextDriveNet(nn.Module):
         self.heads = nn.ModuleDict()
         for name in cfg.sensors:
             self.backbones[name] = make_backbone(cfg.backbone, BEV_CLASSES if name == "bev" else 3)
-            self.heads[name] = nn.Linear(FEATURES, cfg.features_per_modality)
+            self.heads[name] = nn.Linear(FEATURES[cfg.backbone], cfg.features_per_modality)
         self.register_buffer("mean", torch.tensor(IMAGENET_MEAN).view(1, 3, 1, 1), persistent=False)
         self.register_buffer("std", torch.tensor(IMAGENET_STD).view(1, 3, 1, 1), persistent=False)
         self.encoder = ViTEncoder(cfg)
@@ -144,7 +156,7 @@ class ContextDriveNet(nn.Module):
 def load_pretrained_backbones(model: ContextDriveNet, path: str | Path) -> None:
     """Load a torchvision-format ImageNet state dict (e.g. resnet34-*.pth) into every backbone.
 
-    ``fc.*`` is ignored (the backbones end at the pooled 512 features). The BEV backbone's first
+    ``fc.*`` is ignored (the backbones end at the pooled features). The BEV backbone's first
     convolution takes 9 one-hot channels: it gets the RGB kernel's channel mean, repeated and
     scaled by 3/9 so a uniform input gives the activations an RGB input of the same mean would.
     Any other missing or mismatched key is a UserError naming the file.
@@ -161,11 +173,12 @@ def load_pretrained_backbones(model: ContextDriveNet, path: str | Path) -> None:
     if not isinstance(state, dict):
         raise UserError(f"{path}: expected a torchvision ResNet state dict")
     state = {k: v for k, v in state.items() if not k.startswith("fc.")}
+    first = FIRST_CONV.get(model.cfg.backbone, "conv1.weight")
     for name, net in model.backbones.items():
         own = dict(state)
-        if name == "bev" and "conv1.weight" in own:
-            w = own["conv1.weight"]
-            own["conv1.weight"] = w.mean(dim=1, keepdim=True).repeat(1, BEV_CLASSES, 1, 1) * (3.0 / BEV_CLASSES)
+        if name == "bev" and first in own:
+            w = own[first]
+            own[first] = w.mean(dim=1, keepdim=True).repeat(1, BEV_CLASSES, 1, 1) * (3.0 / BEV_CLASSES)
         try:
             missing, unexpected = net.load_state_dict(own, strict=False)
         except RuntimeError as exc:

@@ -38,7 +38,7 @@ def test_shapes_at_every_stage(name):
     b = speed.shape[0]
     with torch.inference_mode():
         feats = {n: model.backbones[n](model._input(n, sensors[n])) for n in cfg.sensors}
-        assert all(f.shape == (b, 512) for f in feats.values())
+        assert all(f.shape == (b, 512 if name == "paper" else 1024) for f in feats.values())  # ShuffleNet: 1024
         grid = model.grid(sensors)
         assert grid.shape == (b, 1, 40, 40)  # 4 x 400 = 1600
         tokens = model.encoder.tokens(grid, speed)
@@ -93,9 +93,25 @@ def test_torchvision_state_dict_loads_into_every_backbone(tmp_path):
         else:
             assert torch.equal(net.conv1.weight, ref.conv1.weight)
     with pytest.raises(UserError, match="does not fit|not a torchvision"):
-        load_pretrained_backbones(ContextDriveNet(preset("tiny")), path)  # resnet10 has no layer1.1
+        load_pretrained_backbones(ContextDriveNet(preset("tiny", backbone="resnet10")), path)  # no layer1.1
+    with pytest.raises(UserError, match="does not fit|not a torchvision"):
+        load_pretrained_backbones(ContextDriveNet(preset("tiny")), path)  # a ResNet into ShuffleNet
     with pytest.raises(UserError, match="not found"):
         load_pretrained_backbones(model, tmp_path / "missing.pth")
+
+
+def test_torchvision_shufflenet_state_dict_loads_into_the_tiny_backbones(tmp_path):
+    torch.manual_seed(2)
+    ref = torchvision.models.shufflenet_v2_x0_5(weights=None)
+    path = tmp_path / "shufflenetv2_x0.5-imagenet.pth"
+    torch.save(ref.state_dict(), path)
+    model = ContextDriveNet(preset("tiny"))
+    load_pretrained_backbones(model, path)
+    for name, net in model.backbones.items():
+        assert torch.equal(net.conv5[0].weight, ref.conv5[0].weight), name
+        first = ref.conv1[0].weight
+        want = (first.mean(dim=1, keepdim=True) / 3.0).repeat(1, 9, 1, 1) if name == "bev" else first
+        assert torch.allclose(net.conv1[0].weight, want), name
 
 
 def test_checkpoint_round_trip_gives_identical_outputs(tmp_path):
