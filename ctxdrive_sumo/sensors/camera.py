@@ -27,7 +27,7 @@ import cv2
 import numpy as np
 
 from ctxdrive_sumo.sensors.config import CameraConfig
-from ctxdrive_sumo.sensors.scene import (ActorFaces, FaceBuffer, FaceGrid, FaceSet, Lamps, light_structures,
+from ctxdrive_sumo.sensors.scene import (ActorFaces, FaceBuffer, FaceSet, Lamps, light_structures,
                                          obstacle_faces)
 from ctxdrive_sumo.sensors.signals import LightStrips
 from ctxdrive_sumo.sensors.static_raster import StaticRaster
@@ -155,8 +155,8 @@ class CameraStatic:
     textures: tuple[tuple[np.ndarray, np.ndarray], ...]  # ground texture mip levels (see texture_pyramid);
     # level 0 shares the raster's pixel grid
     strips: LightStrips
-    quads: FaceGrid  # obstacle sides and quadrilateral tops, traffic-light structures (convex)
-    caps: FaceGrid  # the other obstacle tops (filled even-odd)
+    quads: FaceSet  # obstacle sides and quadrilateral tops, traffic-light structures (convex), of the whole town
+    caps: FaceSet  # the other obstacle tops (filled even-odd)
     lamps: Lamps
     actors: ActorFaces  # the actor boxes (memoised colours: results never depend on what is cached)
     buffer: FaceBuffer = field(default_factory=FaceBuffer)  # the renderer's reused face list
@@ -166,7 +166,7 @@ def build_camera_static(world: WorldMap, raster: StaticRaster, strips: LightStri
     sides, tops = obstacle_faces(world.obstacles)
     structures, lamps = light_structures(strips)
     return CameraStatic(raster, texture_pyramid(ground_texture(raster), raster.world_from_px_matrix()), strips,
-                        FaceGrid(FaceSet.concat([sides, structures])), FaceGrid(tops), lamps, ActorFaces())
+                        FaceSet.concat([sides, structures]), tops, lamps, ActorFaces())
 
 
 @dataclass(frozen=True, eq=False)

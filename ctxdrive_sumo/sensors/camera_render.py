@@ -4,9 +4,11 @@ Work is shared as far as the geometry allows, because the three cameras of the r
 sit at one point and differ only in yaw:
 
 1. per frame: one flat face list (:class:`~ctxdrive_sumo.sensors.scene.FaceBuffer`):
-   the static faces near the ego (memoised while the ego stays within a few metres),
-   the lamps lit by the lights' states, the actor boxes;
-2. per camera position: distance and back-face culling, haze on the face colours and
+   the static faces of the whole town (copied in once), the lamps lit by the lights'
+   states, the actor boxes;
+2. per camera position: distance and back-face culling (one compiled pass over every
+   face, some 20,000 in the largest town: cheaper than picking the near ones in Python,
+   and the same cost wherever the previous frame was), haze on the face colours and
    the painter's sort (:func:`~ctxdrive_sumo.sensors.polyfill.cull_and_sort`), once
    for every camera mounted there;
 3. per camera: the ground warp, then one compiled call that tests each face's bounding
@@ -68,11 +70,11 @@ _NO_RGB, _NO_CLS, _NO_DEPTH = np.zeros((1, 1, 3), np.uint8), np.zeros((1, 1), np
 
 
 def frame_faces(static: CameraStatic, snapshot: WorldSnapshot, far_m: float) -> Faces:
-    """The faces of one frame, shared by all cameras: the static faces near the ego (obstacle sides
-    and tops, traffic-light structures, lamps; memoised while the ego stays near), the lamps lit
-    by the lights' states, and the actor boxes."""
+    """The faces of one frame, shared by all cameras: the static faces (obstacle sides and tops,
+    traffic-light structures, lamps), the lamps of the lights within ``far_m`` lit by their
+    states, and the actor boxes."""
     ego = snapshot.ego
-    lamps = static.lamps.near_cached(ego.xy, far_m)
+    lamps = static.lamps
     lit = lamps.faces
     strips = static.strips
     if len(strips) and snapshot.tls_states:
@@ -80,8 +82,7 @@ def frame_faces(static: CameraStatic, snapshot: WorldSnapshot, far_m: float) -> 
         cls = np.zeros(len(strips), np.uint8)
         cls[near] = strip_classes(strips, snapshot.tls_states, near)
         lit = lamp_faces(lamps, cls)
-    return static.buffer.frame(static.quads.near_cached(ego.xy, far_m), static.caps.near_cached(ego.xy, far_m),
-                               lamps.faces, lit, _LAMP_BIAS_M, snapshot.actors, static.actors)
+    return static.buffer.frame(static.quads, static.caps, lamps.faces, lit, _LAMP_BIAS_M, snapshot.actors, static.actors)
 
 
 def camera_grounds(static: CameraStatic, views: Mapping[str, CameraView], outputs: Mapping[str, frozenset[str]],
@@ -102,7 +103,7 @@ def render_cameras(static: CameraStatic, views: Mapping[str, CameraView], snapsh
     """Render the cameras named in ``outputs`` (camera name -> requested outputs): name -> {'rgb':
     (H, W, 3) uint8, 'semantic': (H, W) uint8, 'depth': (H, W) float32 m}, only the requested keys.
     ``grounds``: :func:`camera_grounds` for the snapshot's ego, made beforehand (they are painted on).
-    A pure function of its arguments (the static near-face memo changes no result)."""
+    A pure function of its arguments."""
     if not outputs:
         return {}
     far = max(views[name].cfg.far_m for name in outputs)

@@ -99,9 +99,13 @@ def cull_and_sort(centre: np.ndarray, radius: np.ndarray, normal: np.ndarray, bi
     n = 0
     for j in range(n_face):
         dx, dy, dz = centre[j, 0] - pos[0], centre[j, 1] - pos[1], centre[j, 2] - pos[2]
-        dist = math.sqrt(dx * dx + dy * dy + dz * dz)
+        if abs(dx) > far + radius[j] + 1.0 or abs(dy) > far + radius[j] + 1.0:  # far on one axis: cheap early out
+            continue
         facing = normal[j, 0] * dx + normal[j, 1] * dy + normal[j, 2] * dz
-        if dist - radius[j] < far and facing < 0:
+        if not facing < 0:
+            continue
+        dist = math.sqrt(dx * dx + dy * dy + dz * dz)
+        if dist - radius[j] < far:
             idx[n], key[n] = j, -(dist + bias[j])
             n += 1
             fog = min(max((dist - fog_start) / (far - fog_start), 0.0), 1.0)
@@ -138,7 +142,7 @@ def paint_faces(verts: np.ndarray, start: np.ndarray, convex: np.ndarray, order:
         return
     nx = ny = nz = 0.0
     k_max = 0
-    for j in range(len(start) - 1):
+    for j in order:  # the faces painted: the list may hold a whole town
         k_max = max(k_max, start[j + 1] - start[j])
     cam = np.empty((k_max, 3))
     clipped = np.empty((2 * k_max + 2, 3))

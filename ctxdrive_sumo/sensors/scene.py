@@ -81,64 +81,6 @@ class FaceSet:
                      ("verts", "normal", "centre", "radius", "rgb", "cls")), sets[0].convex)
 
 
-def take_faces(fs: FaceSet, idx: np.ndarray) -> FaceSet:
-    """The faces ``idx`` of a face set."""
-    return FaceSet(fs.verts[idx], fs.normal[idx], fs.centre[idx], fs.radius[idx], fs.rgb[idx], fs.cls[idx],
-                   fs.convex)
-
-
-class FaceGrid:
-    """Face centres bucketed in square cells, to pick the faces near the ego once per frame.
-
-    ``near_cached`` memoises one query: it answers with the faces within ``radius +
-    slack`` of the last query point while the ego stays within ``slack`` of it (a
-    superset of the exact answer, in the same face order, so what the renderer's exact
-    per-camera culls keep is unchanged).
-    """
-
-    def __init__(self, fs: FaceSet, cell_m: float = 25.0):
-        self.faces, self.cell = fs, cell_m
-        self._memo: tuple | None = None  # (x, y, radius, indices, faces)
-        self._cells: dict[tuple[int, int], np.ndarray] = {}
-        if len(fs):
-            keys = np.floor(fs.centre[:, :2] / cell_m).astype(np.int64)
-            order = np.lexsort((keys[:, 1], keys[:, 0]))
-            k = keys[order]
-            cut = np.flatnonzero(np.any(np.diff(k, axis=0) != 0, axis=1)) + 1
-            for group in np.split(order, cut):
-                self._cells[tuple(keys[group[0]])] = group
-        self.max_radius = float(fs.radius.max()) if len(fs) else 0.0
-
-    def near_indices(self, xy, radius_m: float) -> np.ndarray:
-        """Indices, ascending, of the faces whose bounding sphere reaches within ``radius_m`` of ``xy`` (2-D)."""
-        if not self._cells:
-            return np.arange(len(self.faces))
-        r = radius_m + self.max_radius
-        lo = np.floor((np.asarray(xy) - r) / self.cell).astype(int)
-        hi = np.floor((np.asarray(xy) + r) / self.cell).astype(int)
-        parts = [self._cells[(i, j)] for i in range(lo[0], hi[0] + 1) for j in range(lo[1], hi[1] + 1)
-                 if (i, j) in self._cells]
-        if not parts:
-            return np.zeros(0, dtype=np.int64)
-        idx = np.concatenate(parts)
-        d = np.hypot(*(self.faces.centre[idx, :2] - xy).T) - self.faces.radius[idx]
-        return np.sort(idx[d < radius_m])
-
-    def near_cached(self, xy, radius_m: float, slack_m: float = 10.0) -> FaceSet:
-        """A superset of the faces ``near_indices(xy, radius_m)``: the memoised faces near a point within
-        ``slack_m``."""
-        return self.near_cached_indexed(xy, radius_m, slack_m)[1]
-
-    def near_cached_indexed(self, xy, radius_m: float, slack_m: float = 10.0) -> tuple[np.ndarray, FaceSet]:
-        """:meth:`near_cached`, with the indices of those faces in the grid's face set."""
-        x, y = float(xy[0]), float(xy[1])
-        m = self._memo
-        if m is None or m[2] != radius_m or (m[0] - x) ** 2 + (m[1] - y) ** 2 > slack_m ** 2:
-            idx = self.near_indices((x, y), radius_m + slack_m)
-            m = self._memo = (x, y, radius_m, idx, take_faces(self.faces, idx) if self._cells else self.faces)
-        return m[3], m[4]
-
-
 def empty_faces(k: int = 4, convex: bool = True) -> FaceSet:
     return FaceSet(np.zeros((0, k, 3)), np.zeros((0, 3)), np.zeros((0, 3)), np.zeros(0),
                    np.zeros((0, 3), np.uint8), np.zeros(0, np.uint8), convex)
@@ -273,22 +215,12 @@ def obstacle_faces(obstacles: tuple[Obstacle, ...]) -> tuple[FaceSet, FaceSet]:
 class Lamps:
     """Three lamp quads per light strip (red, yellow, green from the top), facing oncoming traffic.
 
-    faces: unlit FaceSet of 3K quads; strip: (3K,) index into the LightStrips; slot: (3K,) 0/1/2;
-    grid: a FaceGrid over ``faces`` (None on a subset), so a frame takes only the lamps near the ego.
+    faces: unlit FaceSet of 3K quads; strip: (3K,) index into the LightStrips; slot: (3K,) 0/1/2.
     """
 
     faces: FaceSet
     strip: np.ndarray
     slot: np.ndarray
-    grid: FaceGrid | None = None
-
-    def near_cached(self, xy, radius_m: float) -> "Lamps":
-        """The lamps near ``xy`` (a superset within ``radius_m``, memoised as :meth:`FaceGrid.near_cached`
-        is, so the faces object stays the same while the ego stays near); their order is kept."""
-        if self.grid is None:
-            return self
-        idx, faces = self.grid.near_cached_indexed(xy, radius_m)
-        return Lamps(faces, self.strip[idx], self.slot[idx])
 
 
 def light_structures(strips: LightStrips) -> tuple[FaceSet, Lamps]:
@@ -321,7 +253,7 @@ def light_structures(strips: LightStrips) -> tuple[FaceSet, Lamps]:
     normals = np.c_[normals, np.zeros(len(normals))]
     lamps = FaceSet.build(lamp_verts, normals, np.tile(LAMP_OFF, (len(normals), 1)),
                           np.full(len(normals), CameraClass.TRAFFIC_LIGHT))
-    return FaceSet.concat(quads), Lamps(lamps, np.array(lamp_strip), np.array(lamp_slot), FaceGrid(lamps))
+    return FaceSet.concat(quads), Lamps(lamps, np.array(lamp_strip), np.array(lamp_slot))
 
 
 def _mast(strips: LightStrips, idx: list[int]) -> list[FaceSet]:
@@ -509,9 +441,10 @@ class Faces:
 
 
 class FaceBuffer:
-    """The renderer's face list, reused from frame to frame: the static faces near the ego and
-    the lamps (copied in when the near set changes), then each frame's actor boxes, written in
-    place.  What a frame gets back is overwritten by the next frame's call."""
+    """The renderer's face list, reused from frame to frame: the static faces and the lamps
+    (copied in when other face sets are given, or the actors outgrow the spare room), then
+    each frame's actor boxes, written in place.  What a frame gets back is overwritten by the
+    next frame's call."""
 
     def __init__(self):
         self._static: tuple | None = None  # (quads, caps, lamps) the buffer holds
