@@ -5,8 +5,9 @@
 1. Forward time (inference mode) at batch 1 and batch 64 for the ``tiny`` and ``paper`` configs
    (cameras + BEV), median of ``--repeats`` after one warm-up, on CUDA when present, else the CPU.
 2. With ``--data`` (a sumo-collect folder): training samples per second of the tiny config
-   including rendering from the scene logs (the DataLoader of sumo-train, one epoch's worth of
-   batches capped at ``--train-batches``), and rendering alone, side by side.
+   including rendering from the scene logs (the DataLoader of sumo-train, ``--train-batches``
+   batches of 16), and rendering alone, for the ``tiny`` backbone (ShuffleNet V2 x0.5) and the
+   ResNet-10 it replaced, side by side in one run.
 """
 
 from __future__ import annotations
@@ -23,8 +24,8 @@ from ctxdrive_policy.config import TrainConfig, preset, preset_sensor_config
 from ctxdrive_policy.model import ContextDriveNet
 
 
-def fake_batch(name: str, batch: int, device):
-    cfg, sc = preset(name), preset_sensor_config(name)
+def fake_batch(name: str, batch: int, device, backbone: str | None = None):
+    cfg, sc = preset(name, backbone=backbone), preset_sensor_config(name)
     cam = sc.cameras[0]
     sensors = {n: torch.rand(batch, 3, cam.crop_height_px, cam.crop_width_px, device=device)
                for n in cfg.sensors if n != "bev"}
@@ -33,9 +34,9 @@ def fake_batch(name: str, batch: int, device):
 
 
 def forward_times(device, repeats: int) -> None:
-    for name in ("tiny", "paper"):
+    for name, backbone in (("tiny", None), ("tiny", "resnet10"), ("paper", None)):
         for batch in (1, 64):
-            cfg, sensors, speed, target = fake_batch(name, batch, device)
+            cfg, sensors, speed, target = fake_batch(name, batch, device, backbone)
             model = ContextDriveNet(cfg).to(device).eval()
             times = []
             with torch.inference_mode():
@@ -49,35 +50,38 @@ def forward_times(device, repeats: int) -> None:
                     if r:
                         times.append(time.perf_counter() - t0)
             med = statistics.median(times)
-            print(f"forward {name:5s} ({cfg.backbone}) batch {batch:2d}: {med * 1e3:8.1f} ms "
+            print(f"forward {name:5s} ({cfg.backbone:12s}) batch {batch:2d}: {med * 1e3:8.1f} ms "
                   f"({med / batch * 1e3:7.2f} ms/sample)")
 
 
-def train_throughput(data: str, device, batches: int) -> None:
+def train_throughput(data: str, device, batches: int, backbone: str) -> None:
     from ctxdrive_policy.data import FrameDataset, model_inputs, open_logs
-    cfg, sc = preset("tiny"), preset_sensor_config("tiny")
+    cfg, sc = preset("tiny", backbone=backbone), preset_sensor_config("tiny")
     logs = open_logs([data], cfg, sc)
     tc = TrainConfig(batch_size=16)
     ds = FrameDataset(logs, range(len(logs)), tc, augment=True)
     ds[0]  # build the static raster and the suites before timing
-    n = min(len(ds), batches * tc.batch_size)
+    n = min(len(ds) - tc.batch_size, batches * tc.batch_size)
     t0 = time.perf_counter()
     for i in range(n):
         ds[i]
     render_s = time.perf_counter() - t0
     model = ContextDriveNet(cfg).to(device)
     opt = torch.optim.AdamW(model.parameters(), lr=1e-4, weight_decay=0.01)
-    loader = torch.utils.data.DataLoader(torch.utils.data.Subset(ds, range(n)), batch_size=tc.batch_size)
-    t0 = time.perf_counter()
-    for batch in loader:
+    loader = torch.utils.data.DataLoader(torch.utils.data.Subset(ds, range(n + tc.batch_size)),
+                                         batch_size=tc.batch_size)
+    for b, batch in enumerate(loader):
+        if b == 1:  # the first batch warms up the kernels, untimed
+            t0 = time.perf_counter()
         sensors, speed, target = model_inputs(batch, device)
         loss = torch.nn.functional.l1_loss(model(sensors, speed, target), batch["waypoints"].to(device))
         opt.zero_grad()
         loss.backward()
         opt.step()
     train_s = time.perf_counter() - t0
-    print(f"tiny training incl. rendering: {n / train_s:6.1f} samples/s; rendering alone (perturbed half): "
-          f"{n / render_s:6.1f} samples/s; rendering share {render_s / train_s:.0%} ({n} samples)")
+    print(f"tiny ({backbone}) training incl. rendering: {n / train_s:6.1f} samples/s; "
+          f"rendering alone (perturbed half): {n / render_s:6.1f} samples/s; "
+          f"rendering share {render_s / train_s:.0%} ({n} samples)")
 
 
 def main() -> None:
@@ -86,6 +90,7 @@ def main() -> None:
     ap.add_argument("--threads", type=int, default=0, help="torch threads (0: torch's default)")
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--train-batches", type=int, default=8)
+    ap.add_argument("--skip-forward", action="store_true", help="only the training throughput")
     a = ap.parse_args()
     if a.threads:
         torch.set_num_threads(a.threads)
@@ -93,9 +98,11 @@ def main() -> None:
     name = torch.cuda.get_device_name(0) if device.type == "cuda" else platform.processor() or platform.machine()
     print(f"device {device} ({name}), {os.cpu_count()} cores, torch {torch.__version__}, "
           f"{torch.get_num_threads()} threads")
-    forward_times(device, a.repeats)
+    if not a.skip_forward:
+        forward_times(device, a.repeats)
     if a.data:
-        train_throughput(a.data, device, a.train_batches)
+        for backbone in ("resnet10", "shufflenet05", "resnet10", "shufflenet05"):  # twice: load drifts
+            train_throughput(a.data, device, a.train_batches, backbone)
 
 
 if __name__ == "__main__":

@@ -17,26 +17,11 @@ from ctxdrive_sumo.monitor import Monitor, protocol_config
 from ctxdrive_sumo.routes import RoutePlan
 from ctxdrive_sumo.runner import EpisodeConfig, RouteOutcome, run_routes
 from ctxdrive_sumo.scenario import Scenario
-from ctxdrive_sumo.sim.worker import WorkerUnavailable, resolve_process
 from ctxdrive_sumo.world.map import WorldMap
 
 
 def _agent_label(spec: str) -> str:
     return spec if ":" not in spec else spec.rsplit(":", 1)[1] + " (" + Path(spec.rsplit(":", 1)[0]).name + ")"
-
-
-def choose_sumo_process(requested: str, gui: bool, quiet: bool, prog: str) -> str:
-    """Where SUMO runs (``SessionConfig.sumo_process``) for ``--sumo-process requested``: a worker
-    that cannot run when asked for is a UserError; the in-process fallback of ``auto`` is said on
-    stderr unless ``quiet``."""
-    try:
-        process, why = resolve_process(requested, gui)
-    except WorkerUnavailable as exc:
-        raise UserError(f"--sumo-process worker: the SUMO worker cannot run here: {exc}") from None
-    if why and not quiet:
-        print(f"{prog}: SUMO runs in this process, slower ({why}); see the README, "
-              f"'SUMO in a worker process'", file=sys.stderr)
-    return process
 
 
 def finalize_record(route: RouteStart, outcome: RouteOutcome):
@@ -58,11 +43,6 @@ def evaluate(opts, scenario: Scenario, world: WorldMap, plans: Sequence[RoutePla
 
     workers = getattr(opts, "workers", 1)
     max_ticks = getattr(opts, "max_ticks", None)
-    if workers > 1:
-        from ctxdrive_sumo.jobs import sumo_process_for
-        process = choose_sumo_process(sumo_process_for(opts.sumo_process, workers), opts.gui, opts.quiet, "sumo-eval")
-    else:
-        process = choose_sumo_process(opts.sumo_process, opts.gui, opts.quiet, "sumo-eval")
     protocol = protocol_config(opts.protocol)
     seed = opts.seed if opts.seed is not None else scenario.seed
     run = RunInfo(scenario=scenario.name, scenario_path=scenario.cfg_path, out_dir=Path(out_dir),
@@ -84,7 +64,7 @@ def evaluate(opts, scenario: Scenario, world: WorldMap, plans: Sequence[RoutePla
         from ctxdrive_sumo.sensors.debug import VideoWriterCallback
         callbacks.append(VideoWriterCallback(run.out_dir / "videos"))
     callbacks.extend(extra_callbacks)
-    config = EpisodeConfig(gui=opts.gui, sumo_process=process, max_ticks=max_ticks)
+    config = EpisodeConfig(gui=opts.gui, max_ticks=max_ticks)
     if workers > 1:
         new = _evaluate_parallel(opts, scenario, world, plans, run, config, callbacks, done, workers)
     else:

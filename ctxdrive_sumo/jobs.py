@@ -49,14 +49,6 @@ def check_workers(workers: int, option: str = "--workers") -> int:
     return workers
 
 
-def sumo_process_for(requested: str, workers: int) -> str:
-    """``--sumo-process`` with ``auto`` resolved for parallel runs: in-process once the jobs fill half
-    the cores or more, as SUMO's C++ worker takes a second core per job; else unchanged."""
-    if requested == "auto" and workers > 1 and workers >= usable_cores() / 2:
-        return "in-process"
-    return requested
-
-
 def torch_threads(workers: int) -> int:
     """Torch intra-op threads per job process: the cores shared out, at least one."""
     return max(1, usable_cores() // workers)

@@ -7,13 +7,14 @@
 Steps (each skipped when its output exists, so an interrupted run continues):
 1. collect expert scene logs on the training towns (town01-04, town06) and held-out logs on
    town05_short (a town never trained on), with the sumo-collect library (horizon 6: L2 up to 3 s);
-2. train the ``tiny`` config three times: cameras only, BEV only, cameras + BEV (same data,
-   seed, epochs; validation on the last training town, town06, held out);
-3. open-loop L2 at 1/2/3 s on the town05 logs, with the constant-velocity baseline;
-4. closed loop on town05_short routes: DS / RC / IP for each setting, the expert and the README's
-   target-point follower (its code block is extracted from README.md and run as a plug-in).
+2. closed loop on town05_short routes for the references: the expert and the README's
+   target-point follower (its code block is extracted from README.md and run as a plug-in);
+3. for cameras + BEV, cameras only, BEV only (same data, seed, epochs): train the ``tiny``
+   config (validation on the last training town, town06, held out), open-loop L2 at 1/2/3 s on
+   the town05 logs beside the constant-velocity baseline, and DS / RC / IP in closed loop.
 
-Writes ``OUT/ablation.csv`` and ``OUT/ablation.png`` (bars: L2 mean, DS, RC, IP).
+Writes ``OUT/ablation.csv`` and ``OUT/ablation.png`` (bars: L2 mean, DS, RC, IP), rewritten after
+each setting so that a run still going has a partial table.
 """
 
 from __future__ import annotations
@@ -21,6 +22,7 @@ from __future__ import annotations
 import argparse
 import csv
 import io
+import os
 import re
 import sys
 import time
@@ -29,27 +31,39 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
 TRAIN_TOWNS = ("town01", "town02", "town03", "town04", "town06")
-SETTINGS = ("cameras", "bev", "both")
+SETTINGS = ("both", "cameras", "bev")  # run (and table) order: the main comparison first
 
 
 @dataclass(frozen=True)
 class Profile:
-    """Sizes of one run. lr 1e-3 (not the paper's 1e-4): a few epochs on the CPU leave 1e-4 far from
-    converged; batch 16 gives more steps per epoch on a small data set."""
+    """Sizes of one run.
+
+    lr 1e-3 (not the paper's 1e-4) for all but the last ``epochs - lr_step_epochs`` epochs, which
+    run at 1e-4: a few epochs on the CPU leave 1e-4 far from converged, and the last low-lr epoch
+    settles the weights. Batch 16 gives more steps per epoch on a small data set. Every training
+    sample is re-rendered from a perturbed pose with probability 0.5 (sumo-train's default: the
+    loader's exact perturbation, lateral +-1 m, yaw +-10 deg), which shows the network recoveries.
+    """
 
     train_suffix: str  # training scenarios: <town>_train_<suffix>.sumocfg
     train_routes: tuple[str, ...]
-    heldout_routes: tuple[str, ...]  # town05_short routes: open-loop logs and closed-loop runs
+    heldout_routes: tuple[str, ...]  # town05_short routes driven in closed loop
+    openloop_routes: tuple[str, ...]  # town05_short routes logged for the open-loop L2
     epochs: int
+    lr_step_epochs: int  # lr x 0.1 after this many epochs
     every_k_ticks: int  # the network runs every k-th tick in closed loop
     batch_size: int = 16
     lr: float = 1e-3
 
 
+def _ids(n: int) -> tuple[str, ...]:
+    return tuple(str(i) for i in range(n))
+
+
 PROFILES = {
-    "smoke": Profile("tiny", ("0",), ("5",), epochs=1, every_k_ticks=10),  # a pipeline check, minutes
-    "quick": Profile("tiny", ("0", "1"), ("1", "5"), epochs=2, every_k_ticks=4),
-    "full": Profile("tiny", tuple(str(i) for i in range(12)), ("0", "1", "3", "5", "7", "9"), epochs=4,
+    "smoke": Profile("tiny", ("0",), ("5",), ("5",), epochs=1, lr_step_epochs=1, every_k_ticks=10),  # minutes
+    "quick": Profile("tiny", _ids(4), ("1", "5"), ("1", "5"), epochs=3, lr_step_epochs=2, every_k_ticks=2),
+    "full": Profile("tiny", _ids(24), ("0", "1", "3", "5", "7", "9"), _ids(12), epochs=6, lr_step_epochs=5,
                     every_k_ticks=2),
 }
 
@@ -64,9 +78,9 @@ def collect_data(out: Path, p: Profile) -> tuple[Path, Path]:
     scen = tuple(REPO / "scenarios" / f"{t}_train_{p.train_suffix}.sumocfg" for t in TRAIN_TOWNS)
     log(f"collecting {len(p.train_routes)} routes x {len(scen)} training towns -> {train_dir}")
     collect(CollectOptions(scenarios=scen, out=train_dir, route_ids=p.train_routes, horizon=6, quiet=True))
-    log(f"collecting town05_short routes {','.join(p.heldout_routes)} -> {held_dir}")
+    log(f"collecting town05_short routes {','.join(p.openloop_routes)} -> {held_dir}")
     collect(CollectOptions(scenarios=(REPO / "scenarios" / "town05_short.sumocfg",), out=held_dir,
-                           route_ids=p.heldout_routes, horizon=6, quiet=True))
+                           route_ids=p.openloop_routes, horizon=6, quiet=True))
     return train_dir, held_dir
 
 
@@ -79,7 +93,7 @@ def train_setting(out: Path, data: Path, setting: str, p: Profile) -> Path:
     log(f"training tiny {setting} ({p.epochs} epochs) -> {run}")
     rc = train_main([str(data), "--out", str(run), "--config", "tiny", "--modalities", setting, "--horizon", "6",
                      "--epochs", str(p.epochs), "--batch-size", str(p.batch_size), "--lr", str(p.lr),
-                     "--threads", "1", "-q", *resume])
+                     "--lr-step-epochs", str(p.lr_step_epochs), "--threads", "1", "-q", *resume])
     if rc != 0:
         raise SystemExit(f"training {setting} failed (exit {rc})")
     return run / "best.pt"
@@ -97,7 +111,7 @@ def closed_loop(out: Path, name: str, agent: str, p: Profile, checkpoint: Path |
     run = out / f"eval_{name}"
     if not (run / "routes.csv").exists() or len(read_routes_csv(run / "routes.csv")) < len(p.heldout_routes):
         args = [str(REPO / "scenarios" / "town05_short.sumocfg"), "--route-ids", ",".join(p.heldout_routes),
-                "--agent", agent, "--out", str(run), "-q"]
+                "--agent", agent, "--out", str(run), "--sumo-process", "in-process", "-q"]
         if (run / "routes.csv").exists():
             args.append("--resume")
         if checkpoint is not None:
@@ -158,26 +172,31 @@ def main(argv=None) -> int:
     out.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
     train_dir, held_dir = collect_data(out, p)
+    refs: list[dict] = []
+    for name, spec in (("expert", "expert"), ("target follower", target_follower(out))):
+        cl = closed_loop(out, name.replace(" ", "_"), spec, p)
+        refs.append({"method": name, "modalities": "privileged" if name == "expert" else "-",
+                     "routes": cl["routes"], "driving_score": cl["ds"], "route_completion": cl["rc"],
+                     "infraction_penalty": cl["ip"], "agent_crashes": cl["crashed"]})
     rows: list[dict] = []
-    cv = None
-    for setting in SETTINGS:
+    cv_row: list[dict] = []
+    for setting in SETTINGS:  # the table is rewritten after each setting, so a partial run is readable
         ckpt = train_setting(out, train_dir, setting, p)
         model_row, cv = openloop(ckpt, held_dir)
+        cv_row = [{"method": "constant velocity", "modalities": "-", "openloop_frames": cv["frames"],
+                   **{k: cv[k] for k in ("l2_1s_m", "l2_2s_m", "l2_3s_m", "l2_mean_m")}}]
         cl = closed_loop(out, f"tiny_{setting}", "policy", p, ckpt)
         rows.append({"method": f"tiny {setting}", "modalities": setting, "openloop_frames": model_row["frames"],
                      **{k: model_row[k] for k in ("l2_1s_m", "l2_2s_m", "l2_3s_m", "l2_mean_m")},
                      "routes": cl["routes"], "driving_score": cl["ds"], "route_completion": cl["rc"],
                      "infraction_penalty": cl["ip"], "agent_crashes": cl["crashed"]})
-        log(f"tiny {setting}: L2 mean {model_row['l2_mean_m']:.3f} m, DS {cl['ds']:.1f}, RC {cl['rc']:.1f}")
-    rows.append({"method": "constant velocity", "modalities": "-", "openloop_frames": cv["frames"],
-                 **{k: cv[k] for k in ("l2_1s_m", "l2_2s_m", "l2_3s_m", "l2_mean_m")}})
-    for name, spec in (("expert", "expert"), ("target follower", target_follower(out))):
-        cl = closed_loop(out, name.replace(" ", "_"), spec, p)
-        rows.append({"method": name, "modalities": "privileged" if name == "expert" else "-",
-                     "routes": cl["routes"], "driving_score": cl["ds"], "route_completion": cl["rc"],
-                     "infraction_penalty": cl["ip"], "agent_crashes": cl["crashed"]})
+        log(f"tiny {setting}: L2 mean {model_row['l2_mean_m']:.3f} m (constant velocity {cv['l2_mean_m']:.3f}), "
+            f"DS {cl['ds']:.1f}, RC {cl['rc']:.1f}")
+        write_outputs(out, rows + cv_row + refs, profile)
+    rows += cv_row + refs
     write_outputs(out, rows, profile)
-    log(f"done in {(time.perf_counter() - t0) / 60:.1f} min: {out / 'ablation.csv'}, {out / 'ablation.png'}")
+    log(f"done in {(time.perf_counter() - t0) / 60:.1f} min (load average over 15 min at the end "
+        f"{os.getloadavg()[2]:.2f}): {out / 'ablation.csv'}, {out / 'ablation.png'}")
     return 0
 
 
