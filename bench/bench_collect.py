@@ -127,7 +127,7 @@ def main(argv=None) -> None:
     rows = {"a sumo-eval": [], "b sumo-collect": [], "c sumo-collect --render": []}
     with tempfile.TemporaryDirectory(prefix="bench_collect_") as tmp:
         tmp = Path(tmp)
-        for r in range(a.repeats + 1):  # round 0 warms up (worker build, raster cache, numba)
+        for r in range(a.repeats + 1):  # round 0 warms up (raster cache, numba)
             t = [run_eval(a.scenario, a.route_id, tmp / f"eval{r}"),
                  run_collect(a.scenario, a.route_id, tmp / f"col{r}", False),
                  run_collect(a.scenario, a.route_id, tmp / f"ren{r}", True)]

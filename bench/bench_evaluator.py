@@ -4,18 +4,17 @@
     python bench/bench_evaluator.py scenarios/town05_long.sumocfg --sensors   # + the four sensors
 
 Measures the steps per second of (a) bare libsumo stepping the scenario, (b) the
-evaluator driving the expert with the monitor and no sensors, as ``sumo-eval`` runs it
-(SUMO in its C++ worker process where that can run, ``sim/worker.py``), and (b') the
-same with SUMO in-process, and the ratios b / a and b' / a; with ``--sensors`` also (c)
-the closed loop of b rendering the BEV and the three cameras every tick, and c / b.
-``--stages`` adds two partial loops, in-process, that replay the expert's recorded path,
+evaluator driving the expert with the monitor and no sensors, as ``sumo-eval`` runs it,
+and the ratio b / a; with ``--sensors`` also (c) the closed loop of b rendering the BEV
+and the three cameras every tick, and c / b.
+``--stages`` adds two partial loops that replay the expert's recorded path,
 to show what each part costs on its own: "ego" moves the ego with ``moveToXY`` and keeps
 its subscriptions but reads nothing, and "snapshot" also builds the snapshot every tick
 (no agent, no monitor).
 
 It also splits each closed-loop tick into the time the runner waits in the session's
-step calls (SUMO's ``simulationStep``, and with the worker the hand-over and what the
-worker does around the step) and the evaluator's own work, next to bare SUMO's step.
+step call (SUMO's ``simulationStep`` with the ego's ``moveToXY``) and the evaluator's own
+work, next to bare SUMO's step.
 
 Each configuration runs in its own process (libsumo holds one simulation per process),
 and a coordinator runs them in lock step, ``--chunk`` ticks at a time: a, b, c, a, b, c,
@@ -49,16 +48,14 @@ from ctxdrive_sumo.scenario import load_scenario
 from ctxdrive_sumo.sensors.suite import SensorSuite
 from ctxdrive_sumo.sim.dynamics import EgoDynamicsState, EgoVehicleSpec
 from ctxdrive_sumo.sim.session import SessionConfig, SumoSession
-from ctxdrive_sumo.sim.worker import resolve_process
 from ctxdrive_sumo.world.map import load_world
 
 SENSORS = ("bev", "rgb_left", "rgb_front", "rgb_right")
 SETUP_STEPS = 2  # the runner steps SUMO twice before its first tick (background insertion, the ego)
-IN_PROCESS = "in-process"  # bare SUMO and the replayed stages: libsumo in their own process
 
 
 def drive(scenario, route_id: str | None, ticks: int, callback: Callback, sensors: bool = False,
-          agent=None, sumo_process: str = "auto") -> None:
+          agent=None) -> None:
     """Drive ``agent`` (default: the expert) with the monitor (and the four sensors if asked) for
     ``ticks`` ticks on the route, calling ``callback`` as the CLI calls its hooks."""
     world = load_world(scenario.net_path, scenario.additional_files)
@@ -70,7 +67,7 @@ def drive(scenario, route_id: str | None, ticks: int, callback: Callback, sensor
     route = RouteStart(run, plan.route_id, 0, 0, plan, world, monitor.timeout_s)
     suite = SensorSuite(world, SENSORS) if sensors else None
     run_episode(scenario, world, route, agent or ExpertAgent(), monitor, suite, (callback,),
-                EpisodeConfig(max_ticks=ticks, sumo_process=sumo_process), scenario.seed)
+                EpisodeConfig(max_ticks=ticks), scenario.seed)
 
 
 class Recorder(Callback):
@@ -104,7 +101,7 @@ def replay_ego(scenario, route_id: str | None, poses, snapshot: bool):
     the seconds its SUMO step took."""
     world = load_world(scenario.net_path, scenario.additional_files)
     spec = next(s for s in scenario.read_routes() if route_id in (None, s.route_id))
-    with SumoSession(scenario, SessionConfig(seed=scenario.seed, sumo_process=IN_PROCESS), EgoVehicleSpec()) as session:
+    with SumoSession(scenario, SessionConfig(seed=scenario.seed), EgoVehicleSpec()) as session:
         session.step()  # as the runner starts a route
         session.spawn_ego(plan_route(world, spec))
         session.step()
@@ -134,8 +131,7 @@ def time_calls(owner, attr: str, seconds: collections.Counter, label: str) -> No
     setattr(owner, attr, wrapper)
 
 
-#: closed-loop workers: _STEP_S["step"] is the time spent in SumoSession.start_step and finish_step
-#: since the chunk began
+#: closed-loop workers: _STEP_S["step"] is the time spent in SumoSession.step since the chunk began
 _STEP_S: collections.Counter = collections.Counter()
 
 
@@ -156,15 +152,14 @@ class _Lockstep(Callback):
 
 
 def _worker(kind: str, cfg_path: str, route_id: str | None, chunks: int, chunk: int, conn, poses=None) -> None:
-    """One configuration ('bare', 'ego', 'snapshot', 'expert', 'expert-in-process' or 'sensors'), run
+    """One configuration ('bare', 'ego', 'snapshot', 'expert' or 'sensors'), run
     ``chunk`` ticks per go."""
     import cv2  # noqa: PLC0415 - the sensors' OpenCV calls on one core, as bench_sensors measures them
 
     cv2.setNumThreads(1)
     scenario = load_scenario(Path(cfg_path))
     if kind == "bare":
-        with SumoSession(scenario, SessionConfig(seed=scenario.seed, sumo_process=IN_PROCESS),
-                         EgoVehicleSpec()) as session:
+        with SumoSession(scenario, SessionConfig(seed=scenario.seed), EgoVehicleSpec()) as session:
             session.run_bare(SETUP_STEPS)
             conn.send("ready")
             for _ in range(chunks):
@@ -183,10 +178,8 @@ def _worker(kind: str, cfg_path: str, route_id: str | None, chunks: int, chunk: 
             step_s = sum(next(ticks) for _ in range(chunk))
             conn.send((time.perf_counter() - t0, step_s))
     else:
-        time_calls(SumoSession, "start_step", _STEP_S, "step")
-        time_calls(SumoSession, "finish_step", _STEP_S, "step")
-        drive(scenario, route_id, chunks * chunk, _Lockstep(conn, chunk), sensors=kind == "sensors",
-              sumo_process=IN_PROCESS if kind == "expert-in-process" else "auto")
+        time_calls(SumoSession, "step", _STEP_S, "step")
+        drive(scenario, route_id, chunks * chunk, _Lockstep(conn, chunk), sensors=kind == "sensors")
     while conn.poll(None):  # the route ended early: answer every further go with None
         conn.recv()
         conn.send(None)
@@ -235,7 +228,7 @@ def main(argv=None) -> None:
     scenario = load_scenario(args.scenario)
     chunks = max(1, int(round(args.seconds / scenario.step_length_s / args.chunk)))
     stages = ["ego", "snapshot"] if args.stages else []
-    kinds = ["bare", *stages, "expert", "expert-in-process"] + (["sensors"] if args.sensors else [])
+    kinds = ["bare", *stages, "expert"] + (["sensors"] if args.sensors else [])
     poses = None
     if stages:  # the path the replayed stages follow: the expert's, in this process
         recorder = Recorder()
@@ -258,19 +251,15 @@ def main(argv=None) -> None:
         print(f"{name:24s}: {seconds[den].sum() / seconds[num].sum():8.2f}   "
               f"(runs {per_run.min():.2f}-{per_run.max():.2f}{goal})")
 
-    process = resolve_process("auto", gui=False)[0]
     print(f"scenario {scenario.name}, {args.repeats} runs of {steps} steps in chunks of {args.chunk}, in lock step")
     rate("bare libsumo", "bare")
     n = steps * args.repeats
     bare_ms = 1e3 * step_s["bare"] / n
-    for kind, name in (("expert", "SUMO worker" if process == "worker" else "no worker here"),
-                       ("expert-in-process", "SUMO in-process")):
-        rate(f"evaluator, {name}", kind)
-        ratio("  ratio evaluator / bare", kind, "bare", 0.7 if kind == "expert" else None)
-        step_ms = 1e3 * step_s[kind] / n
-        wait = "its wait for SUMO" if kind == "expert" and process == "worker" else "its SUMO step"
-        print(f"{'  ' + wait:24s}: {step_ms:8.3f} ms/tick  (bare step {bare_ms:.3f} ms)")
-        print(f"{'  its own work':24s}: {1e3 * seconds[kind].sum() / n - step_ms:8.3f} ms/tick")
+    rate("evaluator", "expert")
+    ratio("  ratio evaluator / bare", "expert", "bare", 0.7)
+    step_ms = 1e3 * step_s["expert"] / n
+    print(f"{'  its SUMO step':24s}: {step_ms:8.3f} ms/tick  (bare step {bare_ms:.3f} ms)")
+    print(f"{'  its own work':24s}: {1e3 * seconds['expert'].sum() / n - step_ms:8.3f} ms/tick")
     for kind in stages:
         ratio(f"{kind} stage / bare", kind, "bare")
         stage_ms = 1e3 * step_s[kind] / n

@@ -34,7 +34,7 @@ PHASES = [  # (owner, attribute, label)
     (SumoSession, "snapshot", "snapshot"), (SensorSuite, "render", "sensors"), (runner, "build_observation", "obs"),
     (ExpertAgent, "run_step", "expert"), (Monitor, "update", "monitor"), (ContactModel, "resolve", "contact"),
     (runner, "step_bicycle", "bicycle"), (SumoSession, "apply_ego", "moveToXY"),
-    (SumoSession, "start_step", "SUMO step"), (SumoSession, "finish_step", "SUMO step"),
+    (SumoSession, "step", "SUMO step"),
 ]
 
 
@@ -58,7 +58,7 @@ class _Clock(Callback):
 
 def bare_rate(scenario, steps: int) -> float:
     """Steps per second of bare libsumo on the scenario (SUMO started before the clock)."""
-    config = SessionConfig(seed=scenario.seed, sumo_process="in-process")
+    config = SessionConfig(seed=scenario.seed)
     with SumoSession(scenario, config, EgoVehicleSpec()) as session:
         t0 = time.perf_counter()
         session.run_bare(steps)
@@ -71,8 +71,6 @@ def main(argv=None) -> None:
     p.add_argument("--route-id", help="route to drive (default: the first)")
     p.add_argument("--seconds", type=float, default=120.0, help="simulated seconds")
     p.add_argument("--sensors", action="store_true", help="render the BEV and the three cameras every tick")
-    p.add_argument("--sumo-process", default="auto", choices=("auto", "worker", "in-process"),
-                   help="where the loop's SUMO runs (with the worker, 'SUMO step' is the hand-over's wait)")
     args = p.parse_args(argv)
     scenario = load_scenario(args.scenario)
     steps = int(round(args.seconds / scenario.step_length_s))
@@ -81,7 +79,7 @@ def main(argv=None) -> None:
     seconds: collections.Counter = collections.Counter()
     timed(seconds)
     clock = _Clock()
-    bench_evaluator.drive(scenario, args.route_id, steps, clock, sensors=args.sensors, sumo_process=args.sumo_process)
+    bench_evaluator.drive(scenario, args.route_id, steps, clock, sensors=args.sensors)
     rate = (clock.ticks - 1) / (clock.last - clock.first)
     print(f"scenario {scenario.name}, {steps} ticks{', 4 sensors' if args.sensors else ''}")
     print(f"{'bare SUMO step':12s} {1e3 / bare:7.3f} ms")

@@ -54,10 +54,9 @@ def run_stage(cfg: Path, stage: str, ticks: int, record: Path) -> None:
     rec = pickle.loads(record.read_bytes())
     if stage in ("loop", "expert"):
         agent = bench_evaluator.ReplayAgent(rec["controls"]) if stage == "loop" else None
-        bench_evaluator.drive(scenario, None, ticks, Callback(), agent=agent, sumo_process="in-process")
+        bench_evaluator.drive(scenario, None, ticks, Callback(), agent=agent)
     elif stage == "bare":
-        with SumoSession(scenario, SessionConfig(seed=scenario.seed, sumo_process="in-process"),
-                         EgoVehicleSpec()) as session:
+        with SumoSession(scenario, SessionConfig(seed=scenario.seed), EgoVehicleSpec()) as session:
             session.run_bare(bench_evaluator.SETUP_STEPS + ticks)
     else:
         for _ in bench_evaluator.replay_ego(scenario, None, rec["poses"][:ticks + 1], snapshot=stage == "snapshot"):

@@ -39,11 +39,10 @@ def main(argv=None) -> None:
     p.add_argument("--route-id", help="route to drive (default: the first)")
     p.add_argument("--ticks", type=int, default=300)
     p.add_argument("--no-sensors", action="store_true", help="hash controls and events only")
-    p.add_argument("--sumo-process", default="auto", choices=("auto", "worker", "in-process"))
     args = p.parse_args(argv)
     digest = _Hash()
     bench_evaluator.drive(load_scenario(args.scenario), args.route_id, args.ticks, digest,
-                          sensors=not args.no_sensors, sumo_process=args.sumo_process)
+                          sensors=not args.no_sensors)
     print(f"{args.ticks} ticks{'' if args.no_sensors else ', 4 sensors'}: {digest.sha.hexdigest()[:16]}")
 
 

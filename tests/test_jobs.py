@@ -10,7 +10,7 @@ import pytest
 from ctxdrive_sumo.cli.evaluate import main
 from ctxdrive_sumo.errors import UserError
 from ctxdrive_sumo.hooks import Callback
-from ctxdrive_sumo.jobs import MAX_WORKERS_PER_CORE, check_workers, sumo_process_for, usable_cores
+from ctxdrive_sumo.jobs import MAX_WORKERS_PER_CORE, check_workers, usable_cores
 from ctxdrive_sumo.report import verify_run
 
 REPO = Path(__file__).resolve().parents[1]
@@ -86,14 +86,11 @@ def test_gui_with_workers_is_refused(capsys):
     assert "--gui shows one simulation" in capsys.readouterr().err
 
 
-def test_check_workers_and_auto_sumo_process():
+def test_check_workers():
     cores = usable_cores()
     assert check_workers(1) == 1 and check_workers(MAX_WORKERS_PER_CORE * cores) == MAX_WORKERS_PER_CORE * cores
     with pytest.raises(UserError):
         check_workers(0)
-    assert sumo_process_for("auto", 1) == "auto"  # one job: the worker where it can run
-    assert sumo_process_for("auto", max(2, (cores + 1) // 2)) == "in-process"
-    assert sumo_process_for("worker", 2 * cores) == "worker"  # asked for: kept
 
 
 

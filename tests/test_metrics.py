@@ -220,7 +220,7 @@ def test_full_brake_in_closed_loop_breaks_the_bound_in_its_window_only(tmp_path:
     route = RouteStart(run, "b", 0, 0, plan, world, monitor.timeout_s)
     speeds = Speeds()
     outcome = run_episode(scenario, world, route, RampThenBrake(), monitor, None, (speeds,),
-                          EpisodeConfig(max_ticks=320, sumo_process="in-process"), 0)
+                          EpisodeConfig(max_ticks=320), 0)
     v, a = np.array(speeds.speeds), np.array(speeds.accels)
     stop = int(np.argmax((np.arange(len(v)) > RampThenBrake.brake_tick) & (v == 0.0)))
     assert v[RampThenBrake.brake_tick] > 8.0 and stop < 234  # the filter's reach stays inside 200-239

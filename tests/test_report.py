@@ -310,7 +310,7 @@ def test_sumo_eval_resume_of_an_old_run_folder_runs_its_routes_again(tmp_path, s
 
     cfg = nets.write_scenario(tmp_path, "old", straight_net, {"1": [(10, LANE_Y, 0), (150, LANE_Y, 0)]})
     out = tmp_path / "run"
-    args = [str(cfg), "--out", str(out), "-q", "--repetitions", "2", "--sumo-process", "in-process"]
+    args = [str(cfg), "--out", str(out), "-q", "--repetitions", "2"]
     assert main(args) == 0
     before = read_routes_csv(out / ROUTES_CSV)
     strip_metrics(out)

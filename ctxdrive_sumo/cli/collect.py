@@ -33,8 +33,6 @@ def build_parser() -> argparse.ArgumentParser:
                    help="also write TransFuser-layout image folders (rgb_*, topdown, measurements) per route")
     p.add_argument("--noise", type=float, default=0.0,
                    help="probability per second of a 1 s steering/speed noise burst (DART-like; default 0)")
-    p.add_argument("--sumo-process", default="auto", choices=("auto", "worker", "in-process"),
-                   help="where SUMO runs (as sumo-eval)")
     p.add_argument("--max-ticks", type=int, help=argparse.SUPPRESS)  # smoke runs: cut every route
     p.add_argument("--workers", type=int, default=1, metavar="N",
                    help="job processes driving routes side by side, one SUMO each (default 1; as sumo-eval)")
@@ -52,8 +50,7 @@ def parse_options(argv: list[str]):
         raise UserError(f"--route-ids: {exc}") from None
     return CollectOptions(scenarios=tuple(a.scenarios), out=a.out, route_ids=ids, repetitions=a.repetitions,
                           seed=a.seed, hz=a.hz, horizon=a.horizon, render=a.render, noise=a.noise, quiet=a.quiet,
-                          sumo_process=a.sumo_process, max_ticks=a.max_ticks,
-                          workers=a.workers)
+                          max_ticks=a.max_ticks, workers=a.workers)
 
 
 def summary_main(argv: list[str]) -> int:

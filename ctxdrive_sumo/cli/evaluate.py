@@ -40,7 +40,6 @@ class EvalOptions:
     check: bool
     video: bool
     quiet: bool
-    sumo_process: str = "auto"
     workers: int = 1
     max_ticks: int | None = None  # stop every route after this many ticks (tests, smoke runs)
 
@@ -74,12 +73,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="scoring protocol (longest6: stop-sign penalty 1.0)")
     p.add_argument("--resume", action="store_true", help="continue the run in --out; finished routes are kept")
     p.add_argument("--gui", action="store_true", help="watch the run in sumo-gui (needs the gui extra)")
-    p.add_argument("--sumo-process", default="auto", choices=("auto", "worker", "in-process"),
-                   help="where SUMO runs: a C++ worker process on a second core (faster), this process, "
-                        "or auto: the worker where it can run (default)")
     p.add_argument("--workers", type=int, default=1, metavar="N",
-                   help="job processes driving routes side by side, one SUMO each (default 1); with "
-                        "N >= cores/2, --sumo-process auto runs SUMO in-process")
+                   help="job processes driving routes side by side, one SUMO each (default 1)")
     p.add_argument("--max-ticks", type=int, help=argparse.SUPPRESS)  # smoke runs: cut every route
     p.add_argument("--check", action="store_true", help="plan and describe the routes without driving them")
     p.add_argument("--video", action="store_true", help="write an MP4 per route (BEV + cameras) into the run folder")
@@ -98,7 +93,7 @@ def parse_options(argv: list[str] | None) -> EvalOptions:
         raise UserError("--checkpoint is shorthand for --agent-config: give one of them")
     return EvalOptions(scenario=a.scenario, routes=a.routes, route_ids=ids, repetitions=a.repetitions, seed=a.seed,
                        out=a.out, agent=a.agent, agent_config=a.checkpoint or a.agent_config, protocol=a.protocol,
-                       resume=a.resume, gui=a.gui, check=a.check, video=a.video, quiet=a.quiet, sumo_process=a.sumo_process,
+                       resume=a.resume, gui=a.gui, check=a.check, video=a.video, quiet=a.quiet,
                        workers=a.workers, max_ticks=a.max_ticks)
 
 

@@ -45,7 +45,6 @@ class CollectOptions:
     render: bool = False
     noise: float = 0.0
     quiet: bool = False
-    sumo_process: str = "auto"
     max_ticks: int | None = None  # stop each route after this many ticks (tests, smoke runs)
     workers: int = 1  # job processes driving routes side by side (jobs.py)
 
@@ -154,14 +153,11 @@ def _collect_scenario(opts: CollectOptions, out: Path, scenario, world, plans, e
                       extra_callbacks: Sequence[Callback]) -> list[dict]:
     from ctxdrive_sumo.cli.progress import ProgressCallback
     from ctxdrive_sumo.collect.noise import CollectionDriver, NoiseConfig
-    from ctxdrive_sumo.evaluation import choose_sumo_process, finalize_record
+    from ctxdrive_sumo.evaluation import finalize_record
     from ctxdrive_sumo.hooks import RunInfo
     from ctxdrive_sumo.monitor import Monitor, protocol_config
     from ctxdrive_sumo.runner import EpisodeConfig, run_routes
 
-    from ctxdrive_sumo.jobs import sumo_process_for
-    process = choose_sumo_process(sumo_process_for(opts.sumo_process, opts.workers), False, opts.quiet,
-                                  "sumo-collect")
     protocol = protocol_config("leaderboard-1.0")
     seed = opts.seed if opts.seed is not None else scenario.seed
     scenario_dir = out / scenario.name
@@ -170,7 +166,7 @@ def _collect_scenario(opts: CollectOptions, out: Path, scenario, world, plans, e
     run = RunInfo(scenario=scenario.name, scenario_path=scenario.cfg_path, out_dir=scenario_dir, agent="expert",
                   seed=seed, protocol=protocol.name, route_ids=tuple(p.route_id for p in plans),
                   repetitions=opts.repetitions)
-    config = EpisodeConfig(sumo_process=process, max_ticks=opts.max_ticks)
+    config = EpisodeConfig(max_ticks=opts.max_ticks)
     meta = {"scenario": scenario.name, "scenario_file": _file_entry(scenario.cfg_path, scenario_dir),
             "network": _file_entry(scenario.net_path, scenario_dir),
             "additional": [_file_entry(p, scenario_dir) for p in scenario.additional_files],

@@ -1,5 +1,5 @@
-"""The SUMO session: the only module that talks to SUMO (libsumo here, the C++ worker of
-:mod:`ctxdrive_sumo.sim.worker`, or traci for sumo-gui).
+"""The SUMO session: the only module that talks to SUMO (libsumo in this process, or traci for
+sumo-gui).
 
 One session drives one route: it starts SUMO on the scenario's sumocfg with a
 seed, inserts the ego as a SUMO vehicle of a dedicated type (so background
@@ -26,7 +26,6 @@ from ctxdrive_sumo.routes.plan import RoutePlan
 from ctxdrive_sumo.scenario import Scenario
 from ctxdrive_sumo.sim.dynamics import EgoDynamicsState, EgoVehicleSpec
 from ctxdrive_sumo.sim.snapshot import Actors, ActorKind, EgoState, WorldSnapshot
-from ctxdrive_sumo.sim.worker import SumoWorker, WorkerUnavailable, resolve_process, worker_executable
 
 EGO_ID = "ego"
 EGO_TYPE = "ctxdrive_ego"
@@ -57,9 +56,6 @@ class SessionConfig:
         light_radius_m: traffic lights with a stop line within this distance of the ego are in the
             snapshot (a few more may be); at least the cameras' far plane (100 m), which lights lamps.
         clear_start_m: background vehicles closer than this to the ego's start are removed.
-        sumo_process: where SUMO runs: 'worker' (a C++ worker process, :mod:`~ctxdrive_sumo.sim.worker`),
-            'in-process' (libsumo here), or 'auto' (the worker where it can run, else in-process).
-            ``gui`` always runs in-process (traci).
     """
 
     seed: int = 0
@@ -67,7 +63,6 @@ class SessionConfig:
     context_radius_m: float = 60.0
     light_radius_m: float = 120.0
     clear_start_m: float = 6.0
-    sumo_process: str = "auto"
 
     def __post_init__(self):
         if self.context_radius_m <= 0 or self.light_radius_m <= 0 or self.clear_start_m < 0:
@@ -75,9 +70,8 @@ class SessionConfig:
 
 
 class _InProcess:
-    """SUMO in this process: libsumo, or traci for sumo-gui.  The primitive calls the session is
-    written against; :class:`~ctxdrive_sumo.sim.worker.SumoWorker` makes the same ones in the
-    worker process."""
+    """SUMO in this process: libsumo, or traci for sumo-gui (the same calls on either API).  The
+    primitive calls the session is written against."""
 
     def __init__(self, gui: bool):
         if gui:
@@ -145,7 +139,7 @@ class _InProcess:
             self.api.gui.setZoom("View #0", 800)
 
     def move(self, front_x: float, front_y: float, angle: float, match_threshold: float, speed: float) -> None:
-        self._move = (front_x, front_y, angle, match_threshold, speed)  # made by finish_step, as the worker does
+        self._move = (front_x, front_y, angle, match_threshold, speed)  # made by step, before SUMO's step
 
     def set_lights(self, drop: list[str], add: list[str]) -> None:
         tl = self.api.trafficlight
@@ -154,10 +148,7 @@ class _InProcess:
         for tls in add:
             tl.subscribe(tls, [self._tls_var])
 
-    def start_step(self) -> None:
-        pass  # in this process the step is made when it is waited for, by finish_step
-
-    def finish_step(self) -> None:
+    def step(self) -> None:
         move, self._move = self._move, None
         if move is not None:
             x, y, angle, match_threshold, speed = move
@@ -213,16 +204,14 @@ class _InProcess:
 class SumoSession:
     """One SUMO simulation for one route.  Use as a context manager; ``close`` is idempotent.
 
-    SUMO runs in a worker process (:mod:`ctxdrive_sumo.sim.worker`) or in this one, as
-    ``SessionConfig.sumo_process`` says; the logic here is the same for both, written against
-    the engine's primitive calls (:class:`_InProcess`).
+    SUMO runs in this process; the logic here is written against the engine's primitive calls
+    (:class:`_InProcess`: libsumo, or traci for ``--gui``).
     """
 
     def __init__(self, scenario: Scenario, config: SessionConfig, ego_spec: EgoVehicleSpec):
         self.scenario = scenario
         self.config = config
         self.ego_spec = ego_spec
-        self.process = ""  # where SUMO runs once started: 'worker' or 'in-process'
         self._engine = None
         self._type_cache: dict[str, tuple[float, float, float, int]] = {}
 
@@ -246,11 +235,7 @@ class SumoSession:
             cmd += ["--start", "true", "--quit-on-end", "true"]
             if not shutil.which(str(binary)):
                 raise SimulationError(f"sumo-gui not found at {binary}")
-        try:
-            self.process = resolve_process(self.config.sumo_process, gui)[0]
-        except WorkerUnavailable as exc:
-            raise SimulationError(f"the SUMO worker cannot run here: {exc}") from None
-        engine = SumoWorker(worker_executable()) if self.process == "worker" else _InProcess(gui)
+        engine = _InProcess(gui)
         try:
             engine.start(cmd)
         except BaseException as exc:
@@ -311,31 +296,12 @@ class SumoSession:
         self._engine.set_lights(sorted(self._lights - near), sorted(near - self._lights))
         self._lights, self._lights_at = near, (x, y)
 
-    def start_step(self) -> None:
-        """Start SUMO's step to the next tick, with the ego where :meth:`apply_ego` put it.  In the
-        worker SUMO steps while this process goes on, until :meth:`finish_step`; the world must not
-        be read in between (the snapshot already taken is not affected)."""
-        self._stepping(self._engine.start_step)
-
-    def finish_step(self) -> None:
-        """Wait for the step started by :meth:`start_step`; its results make the next snapshot."""
-        self._stepping(self._engine.finish_step)
-
     def step(self) -> None:
-        self.start_step()
-        self.finish_step()
-
-    @property
-    def steps_in_background(self) -> bool:
-        """Whether SUMO steps between :meth:`start_step` and :meth:`finish_step` while this process
-        goes on (in the worker), so that work put there costs no wall time."""
-        return self.process == "worker"
-
-    @staticmethod
-    def _stepping(call) -> None:
+        """SUMO's step to the next tick, with the ego where :meth:`apply_ego` put it; its results
+        make the next snapshot."""
         try:
-            call()
-        except Exception as exc:  # libsumo's or traci's errors, or the worker's SimulationError
+            self._engine.step()
+        except Exception as exc:  # libsumo's or traci's errors
             raise SimulationError(f"SUMO step failed: {exc}") from None
 
     # -- the snapshot -------------------------------------------------------------------
