@@ -42,6 +42,7 @@ def evaluate(opts, scenario: Scenario, world: WorldMap, plans: Sequence[RoutePla
     from ctxdrive_sumo.report import RESULTS_JSON, ReportWriter, load_resume
 
     workers = getattr(opts, "workers", 1)
+    parallel = workers > 1 or getattr(opts, "ray", None) is not None
     max_ticks = getattr(opts, "max_ticks", None)
     protocol = protocol_config(opts.protocol)
     seed = opts.seed if opts.seed is not None else scenario.seed
@@ -57,16 +58,17 @@ def evaluate(opts, scenario: Scenario, world: WorldMap, plans: Sequence[RoutePla
         if (run.out_dir / RESULTS_JSON).exists():
             raise UserError(f"{run.out_dir}: already holds a run; continue it with --resume or pick another --out")
         previous, done = [], set()
-    callbacks: list[Callback] = [ReportWriter(run.out_dir, prior_records=previous, sensors=sensor_names)]
+    writer = ReportWriter(run.out_dir, prior_records=previous, sensors=sensor_names)
+    callbacks: list[Callback] = [writer]
     if not opts.quiet:
         callbacks.append(ProgressCallback())
-    if opts.video and workers == 1:  # with workers, each job process writes its routes' videos
+    if opts.video and not parallel:  # with workers, each job process writes its routes' videos
         from ctxdrive_sumo.sensors.debug import VideoWriterCallback
         callbacks.append(VideoWriterCallback(run.out_dir / "videos"))
     callbacks.extend(extra_callbacks)
     config = EpisodeConfig(gui=opts.gui, max_ticks=max_ticks)
-    if workers > 1:
-        new = _evaluate_parallel(opts, scenario, world, plans, run, config, callbacks, done, workers)
+    if parallel:
+        new = _evaluate_parallel(opts, scenario, world, plans, run, config, callbacks, done, workers, writer)
     else:
         new = _evaluate_here(scenario, world, plans, agent, run, protocol, sensor_names, config, callbacks, done)
     # a route run again (a stale record of an old run folder) replaces its previous record
@@ -92,11 +94,30 @@ def _evaluate_here(scenario, world, plans, agent, run, protocol, sensor_names, c
                       finalize=finalize_record)
 
 
-def _evaluate_parallel(opts, scenario, world, plans, run, config, callbacks, done, workers: int) -> list:
-    """The routes driven by ``workers`` job processes (jobs.py); the callbacks run here."""
+class _Collected(Callback):
+    """The records the run's callbacks saw end (a parallel run's crashed jobs included)."""
+
+    def __init__(self):
+        self.records: list = []
+
+    def on_route_end(self, route: RouteStart, record) -> None:
+        self.records.append(record)
+
+
+def _evaluate_parallel(opts, scenario, world, plans, run, config, callbacks, done, workers: int, writer) -> list:
+    """The routes driven by ``workers`` job processes (jobs.py), or Ray actors with ``opts.ray``; the
+    callbacks run here.  The agent is built in the job processes only: the first one set up tells
+    the report writer its sensors."""
     from ctxdrive_sumo.jobs import EvalJobSetup, run_routes_parallel, torch_threads
     setup = EvalJobSetup(scenario_cfg=scenario.cfg_path, routes_path=scenario.routes_path, run=run,
                          agent_spec=opts.agent, agent_config=opts.agent_config, episode=config,
                          video_dir=run.out_dir / "videos" if opts.video else None,
                          torch_threads=torch_threads(workers))
-    return [r.record for r in run_routes_parallel(run, world, plans, setup, workers, callbacks, done)]
+    collected = _Collected()
+
+    def on_ready(info: dict) -> None:
+        writer.sensors = tuple(info["sensors"])
+
+    run_routes_parallel(run, world, plans, setup, workers, [*callbacks, collected], done, on_ready=on_ready,
+                        ray_address=getattr(opts, "ray", None))
+    return collected.records

@@ -13,17 +13,13 @@ processes.
 
 from __future__ import annotations
 
-import multiprocessing
 import os
-import signal
 import sys
-from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
-from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Callable, Sequence
 
-from ctxdrive_sumo.errors import JobProcessDied, UserError
+from ctxdrive_sumo.errors import UserError
 from ctxdrive_sumo.hooks import Callback, RouteStart, RunInfo
 
 if TYPE_CHECKING:  # the runner is imported when jobs run
@@ -139,9 +135,18 @@ class _EvalJobRunner(_JobRunner):
             from ctxdrive_sumo.sensors.debug import VideoWriterCallback
             self.callbacks.append(VideoWriterCallback(setup.video_dir))
 
-    def run(self, job: Job) -> JobResult:
-        route, record = self.drive(job, self.agent, self.sensor_suite, self.callbacks)
+    def run(self, job: Job, callbacks: Sequence[Callback] = ()) -> JobResult:
+        route, record = self.drive(job, self.agent, self.sensor_suite, [*self.callbacks, *callbacks])
         return JobResult(job=job, record=record, timeout_s=route.timeout_s)
+
+    def info(self) -> dict:
+        """What the driver learns once the process is set up: the agent's sensors (results.json)."""
+        return {"sensors": list(getattr(self.agent, "sensors", lambda: [])())}
+
+    def close(self) -> None:
+        destroy = getattr(self.agent, "destroy", None)
+        if destroy is not None:
+            destroy()
 
 
 @dataclass(frozen=True)
@@ -180,9 +185,15 @@ class _CollectJobRunner(_JobRunner):
         self.recorder = SceneRecorder(self.driver, lambda r: folder / route_folder_name(r.route_id, r.repetition),
                                       setup.every_ticks, setup.meta, render)
 
-    def run(self, job: Job) -> JobResult:
-        route, record = self.drive(job, self.driver, None, [self.recorder])
+    def run(self, job: Job, callbacks: Sequence[Callback] = ()) -> JobResult:
+        route, record = self.drive(job, self.driver, None, [self.recorder, *callbacks])
         return JobResult(job=job, record=record, timeout_s=route.timeout_s, extra=self.recorder.finished[-1])
+
+    def info(self) -> dict:
+        return {"sensors": []}
+
+    def close(self) -> None:
+        pass
 
 
 def _limit_torch_threads(threads: int) -> None:
@@ -191,79 +202,93 @@ def _limit_torch_threads(threads: int) -> None:
         torch.set_num_threads(threads)
 
 
-_PROCESS: dict[str, Any] = {}  # the job process's setup and what it built (one run per process)
-
-
-def _run_job(setup, job: Job) -> JobResult:
-    """In a job process: build what ``setup`` describes on the first job, then drive ``job``."""
-    if _PROCESS.get("setup") != setup:
-        _PROCESS.clear()
-        _PROCESS["runner"] = setup.build()
-        _PROCESS["setup"] = setup
-    return _PROCESS["runner"].run(job)
-
-
 # -- the driver ----------------------------------------------------------------------------------
-def _leave_interrupts_to_the_driver() -> None:
-    """Job processes ignore Ctrl-C: the driver ends them (the routes in flight are not recorded, so
-    ``--resume`` drives them again)."""
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-
-
-def _job_order(fut) -> int:
-    return -1 if fut.exception() is not None else fut.result().job.index
-
-
-def run_jobs(setup, jobs: Sequence[Job], workers: int, on_result: Callable[[JobResult], None]) -> None:
-    """Run ``jobs`` on up to ``workers`` spawned processes; ``on_result`` is called in this process
-    as each job ends (jobs ending together: in run order).  An exception raised by a job (an agent
-    that cannot be set up) or by ``on_result``, and Ctrl-C, end the job processes and are raised
-    here; a job process that dies raises :class:`JobProcessDied`."""
-    if not jobs:
+def run_jobs(setup, jobs: Sequence[Job], workers: int, on_result: Callable[[JobResult], None],
+             on_crash: Callable[[Job, str], None], on_ready: Callable[[dict], None] | None = None,
+             on_progress: Callable[[Any], None] | None = None, ray_address: str | None = None) -> None:
+    """Run ``jobs`` on up to ``workers`` spawned processes (``pool.py``), or on Ray actors when
+    ``ray_address`` is given ('' for a local Ray; ``ray_jobs.py``).  ``on_ready(info)`` comes once,
+    before any result; ``on_result`` as each job ends; ``on_progress`` as running jobs report
+    (local processes only); ``on_crash(job, why)`` for a job whose process died twice.  An
+    exception raised by a job (an agent that cannot be set up) or by a callback, and Ctrl-C, end
+    the job processes and are raised here."""
+    if ray_address is not None:
+        from ctxdrive_sumo.ray_jobs import run_ray
+        run_ray(setup, jobs, workers, on_result, on_crash, on_ready, address=ray_address or None)
         return
-    pool = ProcessPoolExecutor(max_workers=min(workers, len(jobs)), mp_context=multiprocessing.get_context("spawn"),
-                               initializer=_leave_interrupts_to_the_driver)
-    try:
-        pending = {pool.submit(_run_job, setup, job) for job in jobs}
-        while pending:
-            finished, pending = wait(pending, return_when=FIRST_COMPLETED)
-            for fut in sorted(finished, key=_job_order):
-                on_result(fut.result())
-    except BrokenProcessPool as exc:
-        raise JobProcessDied(f"a job process died ({exc}); finished routes are saved") from None
-    except BaseException:
-        # the executor has no call to end running jobs: its processes are terminated one by one
-        for process in list((getattr(pool, "_processes", None) or {}).values()):
-            process.terminate()
-        raise
-    finally:
-        pool.shutdown(wait=True, cancel_futures=True)
+    from ctxdrive_sumo.pool import run_pool
+    run_pool(setup, jobs, workers, on_result, on_crash, on_ready, on_progress)
+
+
+def crashed_result(run: RunInfo, world, plan, setup, job: Job, why: str) -> JobResult:
+    """The result of a job whose process died on every attempt: "Failed - Simulation crashed",
+    scored as reached (nothing: completion 0), ``why`` in the record's error column."""
+    from ctxdrive_sumo.evaluation import finalize_record
+    from ctxdrive_sumo.monitor import Monitor, protocol_config
+    from ctxdrive_sumo.runner import STATUS_SIM_CRASHED, RouteOutcome
+    from ctxdrive_sumo.scenario import load_scenario
+    step_length_s = load_scenario(setup.scenario_cfg).step_length_s
+    monitor = Monitor(world, plan, protocol_config(run.protocol), step_length_s)
+    route = RouteStart(run=run, route_id=job.route_id, repetition=job.repetition, index=job.index, plan=plan,
+                       world=world, timeout_s=monitor.timeout_s)
+    outcome = RouteOutcome(record=monitor.finish(None, status_override=STATUS_SIM_CRASHED), ticks=0,
+                           wall_time_s=0.0, agent_time_s=0.0, error=why)
+    return JobResult(job=job, record=finalize_record(route, outcome), timeout_s=monitor.timeout_s)
 
 
 def run_routes_parallel(run: RunInfo, world, plans: Sequence, setup, workers: int,
-                        callbacks: Sequence[Callback], done: set[tuple[str, int]] = frozenset()) -> list[JobResult]:
+                        callbacks: Sequence[Callback], done: set[tuple[str, int]] = frozenset(),
+                        on_ready: Callable[[dict], None] | None = None,
+                        ray_address: str | None = None) -> list[JobResult]:
     """:func:`~ctxdrive_sumo.runner.run_routes` over ``workers`` processes: the same callbacks, here in
     the driver, with ``on_route_start`` and ``on_route_end`` called together as each job ends (no
-    ``on_step``); returns the results of the jobs run, in run order."""
+    ``on_step``; a callback with ``on_job_progress(route, pct, sim_s, wall_s)`` hears the running
+    jobs).  ``on_run_start`` waits for the first process to be set up (``on_ready(info)``), so a
+    setup that fails writes nothing.  A job whose process died twice gets a "Failed - Simulation
+    crashed" record.  Returns the results of the jobs driven to their end, in run order."""
     from ctxdrive_sumo.runner import planned_jobs
     by_id = {p.route_id: p for p in plans}
     jobs = [Job(plan.route_id, rep, index) for plan, rep, index in planned_jobs(run, plans, done)]
     results: list[JobResult] = []
+    records: list = []
+    listeners = [cb for cb in callbacks if hasattr(cb, "on_job_progress")]
+    started = []
 
-    def on_result(result: JobResult) -> None:
-        job = result.job
-        route = RouteStart(run=run, route_id=job.route_id, repetition=job.repetition, index=job.index,
-                           plan=by_id[job.route_id], world=world, timeout_s=result.timeout_s)
+    def start(info: dict | None = None) -> None:
+        if info is not None and on_ready is not None:
+            on_ready(info)
+        started.append(True)
+        for cb in callbacks:
+            cb.on_run_start(run)
+
+    def route_of(job: Job, timeout_s: float) -> RouteStart:
+        return RouteStart(run=run, route_id=job.route_id, repetition=job.repetition, index=job.index,
+                          plan=by_id[job.route_id], world=world, timeout_s=timeout_s)
+
+    def report(result: JobResult) -> None:
+        route = route_of(result.job, result.timeout_s)
         for cb in callbacks:
             cb.on_route_start(route)
         for cb in callbacks:
             cb.on_route_end(route, result.record)
+        records.append(result)
+
+    def on_result(result: JobResult) -> None:
+        report(result)
         results.append(result)
 
-    for cb in callbacks:
-        cb.on_run_start(run)
-    run_jobs(setup, jobs, workers, on_result)
+    def on_crash(job: Job, why: str) -> None:
+        report(crashed_result(run, world, by_id[job.route_id], setup, job, why))
+
+    def on_progress(p) -> None:
+        for cb in listeners:
+            cb.on_job_progress(route_of(p.job, 0.0), p.route_completion_pct, p.sim_time_s, p.wall_time_s)
+
+    run_jobs(setup, jobs, workers, on_result, on_crash, start, on_progress if listeners else None, ray_address)
+    if not started:  # nothing was left to drive
+        start()
     results.sort(key=lambda r: r.job.index)
+    records.sort(key=lambda r: r.job.index)
     for cb in callbacks:
-        cb.on_run_end(run, [r.record for r in results])
+        cb.on_run_end(run, [r.record for r in records])
     return results

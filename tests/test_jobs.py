@@ -164,3 +164,67 @@ def test_job_processes_share_the_cores_among_torch_threads(tmp_path):
                  "--workers", "2", "--agent", f"{agent}:ThreadsAgent", "--agent-config", str(config)]) == 0
     counts = [int(p.read_text()) for p in tmp_path.glob("threads_*.txt")]
     assert counts and set(counts) == {torch_threads(2)}
+
+
+KILLING_AGENT = '''
+import os
+import signal
+from pathlib import Path
+
+from ctxdrive_sumo.agents.expert import ExpertAgent
+
+
+class KillingAgent(ExpertAgent):
+    """The expert, whose job process kills itself (SIGKILL, as the OOM killer would) at tick 30 of
+    route 2: never, once (the first attempt; a marker file remembers it), or always, as the
+    config file says."""
+
+    def setup(self, config_path):
+        super().setup(None)
+        self.mode_file = Path(config_path)
+        self.mode = self.mode_file.read_text().strip()
+
+    def set_route(self, route):
+        self.route_id = route.route_id
+        super().set_route(route)
+
+    def run_step(self, obs):
+        if obs.tick == 30 and self.route_id == "2" and self.mode != "never":
+            marker = self.mode_file.with_suffix(".killed")
+            if self.mode == "always" or not marker.exists():
+                marker.write_text(str(os.getpid()))
+                os.kill(os.getpid(), signal.SIGKILL)
+        return super().run_step(obs)
+'''
+
+
+def killing_agent_args(tmp_path: Path, mode: str) -> list[str]:
+    agent = tmp_path / "killing_agent.py"
+    agent.write_text(KILLING_AGENT)
+    config = tmp_path / f"{mode}.cfg"
+    config.write_text(mode)
+    return [str(SHORT), "--route-ids", "1,2", "--max-ticks", "120", "-q", "--agent", f"{agent}:KillingAgent",
+            "--agent-config", str(config)]
+
+
+def test_a_killed_job_process_is_retried_and_twice_killed_is_recorded_crashed(tmp_path):
+    """A job process killed mid-route (a real SIGKILL of its pid): the job is driven again on a fresh
+    process and the reports equal those of one process; killed on both attempts, the route is
+    recorded as 'Failed - Simulation crashed' and the run completes."""
+    one, once, always = tmp_path / "one", tmp_path / "once", tmp_path / "always"
+    assert main([*killing_agent_args(tmp_path, "never"), "--out", str(one)]) == 0
+    assert main([*killing_agent_args(tmp_path, "once"), "--out", str(once), "--workers", "2"]) == 0
+    assert (tmp_path / "once.killed").exists()  # the first attempt was killed
+    rows = rows_without_wall_time(one / "routes.csv")
+    assert rows_without_wall_time(once / "routes.csv") == rows
+    assert (once / "summary.csv").read_text() == (one / "summary.csv").read_text()
+    assert main([*killing_agent_args(tmp_path, "always"), "--out", str(always), "--workers", "2"]) == 0
+    crashed = rows_without_wall_time(always / "routes.csv")
+    assert crashed[0] == rows[0]  # route 1 as ever
+    assert crashed[1]["route_id"] == "2" and crashed[1]["status"] == "Failed - Simulation crashed"
+    assert float(crashed[1]["route_completion"]) == 0.0
+    verify_run(always)
+    import json
+    doc = json.loads((always / "results.json").read_text())
+    (record,) = [r["_ctxdrive"] for r in doc["_checkpoint"]["records"] if r["route_id"] == "RouteScenario_2"]
+    assert "job process died" in record["extra"]["error"]

@@ -4,6 +4,9 @@
     sumo-eval scenarios/town05_long.sumocfg --agent my_agent.py:MyAgent --route-ids 16,18-20
     sumo-eval scenarios/town05_long.sumocfg --check              # plan and describe, do not drive
     sumo-eval scenarios/town05_long.sumocfg --out reports/run1 --resume
+    sumo-eval scenarios/town05_long.sumocfg --workers 2 --repetitions 3   # two routes at a time
+    sumo-eval scenarios/town05_long.sumocfg --agent expert --agent my_agent.py:MyAgent   # a sweep
+    sumo-eval scenarios/town05_long.sumocfg --ray ray-head:6379 --workers 32      # on a Ray cluster
 
 Bad input is reported as one line on stderr with exit code 2.
 """
@@ -42,15 +45,20 @@ class EvalOptions:
     quiet: bool
     workers: int = 1
     max_ticks: int | None = None  # stop every route after this many ticks (tests, smoke runs)
+    ray: str | None = None  # --ray: a Ray cluster's address, '' for a local Ray; None: no Ray
+    sweep: tuple[tuple[str, str | None], ...] = ()  # several (agent, config): one run each (sweep.py)
 
     def __post_init__(self):
         if self.repetitions < 1:
             raise UserError("--repetitions must be at least 1")
-        if self.workers != 1:
+        if self.ray:  # a cluster: its size is not known here
+            if self.workers < 1:
+                raise UserError(f"--workers must be at least 1, got {self.workers}")
+        elif self.workers != 1 or self.ray is not None:
             from ctxdrive_sumo.jobs import check_workers
             check_workers(self.workers)
-            if self.gui:
-                raise UserError("--gui shows one simulation: use it with --workers 1")
+        if self.gui and (self.workers != 1 or self.ray is not None):
+            raise UserError("--gui shows one simulation: use it with --workers 1, without --ray")
         if self.resume and self.out is None:
             raise UserError("--resume needs --out DIR: the folder of the run to continue")
 
@@ -64,17 +72,23 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--repetitions", type=int, default=1, help="runs per route; repetition r uses seed S + r")
     p.add_argument("--seed", type=int, help="SUMO seed S (default: the sumocfg's <seed>, else 0)")
     p.add_argument("--out", type=Path, help="run folder (default: reports/<scenario>_<UTC timestamp>/)")
-    p.add_argument("--agent", default="expert",
-                   help="expert | policy | path/to/file.py:ClassName | package.module:ClassName")
+    p.add_argument("--agent", action="append",
+                   help="expert (default) | policy | path/to/file.py:ClassName | package.module:ClassName; "
+                        "give it again for a sweep: one run folder per agent and a comparison")
     p.add_argument("--agent-config", help="path handed to the agent's setup()")
-    p.add_argument("--checkpoint", help="the policy's checkpoint (shorthand for --agent-config, with "
-                                        "--agent policy)")
+    p.add_argument("--checkpoint", action="append",
+                   help="the policy's checkpoint (shorthand for --agent-config, with --agent policy); "
+                        "give it again for a sweep over checkpoints")
     p.add_argument("--protocol", default="leaderboard-1.0", choices=("leaderboard-1.0", "longest6"),
                    help="scoring protocol (longest6: stop-sign penalty 1.0)")
     p.add_argument("--resume", action="store_true", help="continue the run in --out; finished routes are kept")
     p.add_argument("--gui", action="store_true", help="watch the run in sumo-gui (needs the gui extra)")
-    p.add_argument("--workers", type=int, default=1, metavar="N",
-                   help="job processes driving routes side by side, one SUMO each (default 1)")
+    p.add_argument("--workers", type=int, metavar="N",
+                   help="job processes driving routes side by side, one SUMO each (default 1; with "
+                        "--ray: this machine's cores); as many as the cores is fastest")
+    p.add_argument("--ray", nargs="?", const="", metavar="ADDRESS",
+                   help="drive the jobs as Ray tasks: on the cluster at ADDRESS (HOST:PORT, auto), or on a "
+                        "local Ray without ADDRESS (needs the ray extra; scenario files on a shared path)")
     p.add_argument("--max-ticks", type=int, help=argparse.SUPPRESS)  # smoke runs: cut every route
     p.add_argument("--check", action="store_true", help="plan and describe the routes without driving them")
     p.add_argument("--video", action="store_true", help="write an MP4 per route (BEV + cameras) into the run folder")
@@ -91,10 +105,18 @@ def parse_options(argv: list[str] | None) -> EvalOptions:
         raise UserError(f"--route-ids: {exc}") from None
     if a.checkpoint is not None and a.agent_config is not None:
         raise UserError("--checkpoint is shorthand for --agent-config: give one of them")
+    from ctxdrive_sumo.sweep import sweep_entries
+    pairs = sweep_entries(a.agent or [], a.checkpoint or ([a.agent_config] if a.agent_config else []))
+    if a.workers is not None:
+        workers = a.workers
+    else:
+        from ctxdrive_sumo.jobs import usable_cores
+        workers = usable_cores() if a.ray is not None else 1
     return EvalOptions(scenario=a.scenario, routes=a.routes, route_ids=ids, repetitions=a.repetitions, seed=a.seed,
-                       out=a.out, agent=a.agent, agent_config=a.checkpoint or a.agent_config, protocol=a.protocol,
+                       out=a.out, agent=pairs[0][0], agent_config=pairs[0][1], protocol=a.protocol,
                        resume=a.resume, gui=a.gui, check=a.check, video=a.video, quiet=a.quiet,
-                       workers=a.workers, max_ticks=a.max_ticks)
+                       workers=workers, max_ticks=a.max_ticks, ray=a.ray,
+                       sweep=tuple(pairs) if len(pairs) > 1 else ())
 
 
 def select_routes(specs, route_ids, source: Path):
@@ -140,8 +162,6 @@ def default_out_dir(scenario_name: str) -> Path:
 
 
 def run(opts: EvalOptions) -> int:
-    from ctxdrive_sumo.agents.loader import create_agent
-    from ctxdrive_sumo.evaluation import evaluate
     from ctxdrive_sumo.paths import writable_dir
     from ctxdrive_sumo.routes import plan_route
     from ctxdrive_sumo.scenario import load_scenario
@@ -155,16 +175,54 @@ def run(opts: EvalOptions) -> int:
     if opts.check:
         return check_routes(scenario, world, specs)
     plans = [plan_route(world, spec) for spec in specs]  # a bad route fails before anything runs
+    if opts.sweep:
+        return _run_sweep(opts, scenario, world, plans)
     # and so does a bad --out; the folder itself is made by the report writer, once every input is checked
     out_dir = writable_dir(opts.out or default_out_dir(scenario.name), "--out", keep=False)
+    return 0 if _evaluate_one(opts, scenario, world, plans, out_dir) is not None else 1
+
+
+def _check_agent(spec: str, config: str | None) -> None:
+    """An agent spec that cannot be imported, or a missing config, fails before anything runs
+    (job processes set the agent up)."""
+    from ctxdrive_sumo.agents.loader import load_agent_class
+    from ctxdrive_sumo.errors import AgentError
+    load_agent_class(spec)
+    if config is not None and not Path(config).exists():
+        raise AgentError(f"{config}: agent config not found")
+
+
+def _evaluate_one(opts: EvalOptions, scenario, world, plans, out_dir: Path):
+    """One run folder: the agent set up here (one process), or in the job processes only."""
+    from ctxdrive_sumo.agents.loader import create_agent
+    from ctxdrive_sumo.evaluation import evaluate
+    if opts.workers > 1 or opts.ray is not None:
+        _check_agent(opts.agent, opts.agent_config)
+        return evaluate(opts, scenario, world, plans, None, out_dir=out_dir)
     agent = create_agent(opts.agent, opts.agent_config)
     try:
-        records = evaluate(opts, scenario, world, plans, agent, out_dir=out_dir)
+        return evaluate(opts, scenario, world, plans, agent, out_dir=out_dir)
     finally:
         destroy = getattr(agent, "destroy", None)
         if destroy is not None:
             destroy()
-    return 0 if records is not None else 1
+
+
+def _run_sweep(opts: EvalOptions, scenario, world, plans) -> int:
+    """Every (agent, config) of ``opts.sweep`` into its folder of one sweep folder, then the comparison."""
+    from ctxdrive_sumo.paths import writable_dir
+    from ctxdrive_sumo.sweep import COMPARISON_CSV, labelled, run_sweep
+    for agent, config in opts.sweep:
+        _check_agent(agent, config)
+    sweep_dir = writable_dir(opts.out or default_out_dir(f"{scenario.name}_sweep"), "--out", keep=False)
+    entries = labelled(opts.sweep)
+    rows = run_sweep(opts, sweep_dir, entries, lambda sub: _evaluate_one(sub, scenario, world, plans, sub.out))
+    if len(rows) < len(entries):
+        return 1
+    if not opts.quiet:
+        print((sweep_dir / COMPARISON_CSV).read_text(), end="")
+        print(f"sweep: {sweep_dir}", file=sys.stderr)
+    return 0
 
 
 def main(argv: list[str] | None = None) -> int:

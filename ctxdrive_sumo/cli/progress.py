@@ -1,4 +1,5 @@
-"""Progress on stderr (one bar per route, only on a terminal) and the final results table."""
+"""Progress on stderr (one bar per route, one line per running job of a parallel run; only on a
+terminal) and the final results table."""
 
 from __future__ import annotations
 
@@ -24,6 +25,8 @@ class ProgressCallback(Callback):
         self.enabled = force or (hasattr(stream, "isatty") and stream.isatty())
         self._last = 0.0
         self._total = 0
+        self._running: dict[int, str] = {}  # a parallel run's running jobs: index -> line
+        self._block = 0  # the running lines drawn below the cursor's line
 
     def on_run_start(self, run) -> None:
         self._total = len(run.route_ids) * run.repetitions
@@ -42,18 +45,42 @@ class ProgressCallback(Callback):
         self._draw(step.route, step.route_completion_pct, step.snapshot.time_s, step.wall_time_s, end="")
 
     def on_route_end(self, route: RouteStart, record) -> None:
-        if self.enabled:
-            error = record.extra.get("error", "")
-            self._draw(route, record.route_completion_pct, record.sim_time_s, record.wall_time_s,
-                       end=f"  {record.status}{f' ({error})' if error else ''}\n")
+        if not self.enabled:
+            return
+        error = record.extra.get("error", "")
+        line = self._line(route, record.route_completion_pct, record.sim_time_s, record.wall_time_s)
+        line += f"  {record.status}{f' ({error})' if error else ''}"
+        if self._running or self._block:  # a parallel run: the finished line goes above the running ones
+            self._running.pop(route.index, None)
+            self._redraw(finished=line)
+        else:
+            self.stream.write(f"\r{line}\n")
+            self.stream.flush()
 
-    def _draw(self, route: RouteStart, pct: float, sim_s: float, wall_s: float, end: str) -> None:
+    def on_job_progress(self, route: RouteStart, pct: float, sim_s: float, wall_s: float) -> None:
+        """A running job of a parallel run reports (jobs.py): one line per running job, redrawn
+        together below the finished ones."""
+        if self.enabled:
+            self._running[route.index] = self._line(route, pct, sim_s, wall_s)
+            self._redraw()
+
+    def _redraw(self, finished: str | None = None) -> None:
+        up = f"\x1b[{self._block}F" if self._block else "\r"  # to the first line of the running block
+        lines = ([finished] if finished is not None else []) + [self._running[i] for i in sorted(self._running)]
+        self.stream.write(up + "".join(f"{line}\x1b[K\n" for line in lines) + "\x1b[J")
+        self._block = len(self._running)
+        self.stream.flush()
+
+    def _line(self, route: RouteStart, pct: float, sim_s: float, wall_s: float) -> str:
         filled = int(round(BAR_WIDTH * max(0.0, min(100.0, pct)) / 100.0))
         bar = "#" * filled + "-" * (BAR_WIDTH - filled)
         factor = sim_s / wall_s if wall_s > 0 else 0.0
         rep = f" rep {route.repetition}" if route.run.repetitions > 1 else ""
-        self.stream.write(f"\r[{route.index + 1}/{self._total}] route {route.route_id}{rep} |{bar}| "
-                          f"{pct:5.1f}%  {sim_s:6.0f} s sim  x{factor:5.1f} real time{end}")
+        return (f"[{route.index + 1}/{self._total}] route {route.route_id}{rep} |{bar}| "
+                f"{pct:5.1f}%  {sim_s:6.0f} s sim  x{factor:5.1f} real time")
+
+    def _draw(self, route: RouteStart, pct: float, sim_s: float, wall_s: float, end: str) -> None:
+        self.stream.write(f"\r{self._line(route, pct, sim_s, wall_s)}{end}")
         self.stream.flush()
 
 
