@@ -228,3 +228,124 @@ def test_a_killed_job_process_is_retried_and_twice_killed_is_recorded_crashed(tm
     doc = json.loads((always / "results.json").read_text())
     (record,) = [r["_ctxdrive"] for r in doc["_checkpoint"]["records"] if r["route_id"] == "RouteScenario_2"]
     assert "job process died" in record["extra"]["error"]
+
+
+def test_a_local_ray_run_gives_the_reports_of_one_process(tmp_path):
+    """--ray (a local Ray with two CPUs): the jobs run as Ray actor tasks and the driver's run folder
+    holds the reports of --workers 1."""
+    pytest.importorskip("ray")
+    args = [str(SHORT), "--route-ids", "1,2", "--max-ticks", "120", "-q"]
+    one, ray_run = tmp_path / "one", tmp_path / "ray"
+    assert main([*args, "--out", str(one)]) == 0
+    assert main([*args, "--out", str(ray_run), "--ray", "--workers", "2"]) == 0
+    assert rows_without_wall_time(ray_run / "routes.csv") == rows_without_wall_time(one / "routes.csv")
+    assert (ray_run / "summary.csv").read_text() == (one / "summary.csv").read_text()
+
+
+def test_ray_bad_input_exits_2(tmp_path, capsys, monkeypatch):
+    """An unreachable cluster, a malformed address, and Ray not installed: one line, exit 2, nothing written."""
+    import socket
+    with socket.socket() as s:  # a port on this machine that nothing listens on
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    out = tmp_path / "run"
+    base = [str(SHORT), "--route-ids", "1", "--out", str(out), "--max-ticks", "10", "-q"]
+    if pytest.importorskip is not None and _has_ray():
+        assert main([*base, "--ray", f"127.0.0.1:{port}"]) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and "cannot reach the Ray cluster" in err[0]
+        assert main([*base, "--ray", "no-port-here"]) == 2
+        assert "expected HOST:PORT" in capsys.readouterr().err
+    monkeypatch.setitem(__import__("sys").modules, "ray", None)  # import ray fails as if not installed
+    assert main([*base, "--ray"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == ['sumo-eval: error: --ray needs Ray: pip install -e ".[ray]"']
+    assert not out.exists()
+
+
+def _has_ray() -> bool:
+    import importlib.util
+    return importlib.util.find_spec("ray") is not None
+
+
+CAUTIOUS_AGENT = '''
+from ctxdrive_sumo.agents.expert import ExpertAgent
+
+
+class CautiousAgent(ExpertAgent):
+    """The expert at half its throttle."""
+
+    def run_step(self, obs):
+        c = super().run_step(obs)
+        return type(c)(steer=c.steer, throttle=c.throttle / 2, brake=c.brake)
+'''
+
+
+def test_a_sweep_writes_one_run_per_agent_and_a_comparison(tmp_path):
+    """Two agents, two repetitions of one route: a run folder each (the expert's equal to its own
+    single run), and comparison.csv with the means and the std over repetitions of DS, RC, IP."""
+    import cv2
+    import numpy as np
+
+    from ctxdrive_sumo.sweep import COLUMNS
+    agent = tmp_path / "cautious.py"
+    agent.write_text(CAUTIOUS_AGENT)
+    args = [str(SHORT), "--route-ids", "1", "--repetitions", "2", "--max-ticks", "200", "-q"]
+    sweep = tmp_path / "sweep"
+    assert main([*args, "--out", str(sweep), "--agent", "expert", "--agent", f"{agent}:CautiousAgent"]) == 0
+    assert sorted(p.name for p in sweep.iterdir()) == ["CautiousAgent", "comparison.csv", "comparison.png",
+                                                       "expert"]
+    single = tmp_path / "single"
+    assert main([*args, "--out", str(single)]) == 0
+    assert rows_without_wall_time(sweep / "expert" / "routes.csv") == rows_without_wall_time(single / "routes.csv")
+    with (sweep / "comparison.csv").open(newline="") as f:
+        table = list(csv.DictReader(f))
+    assert [r["label"] for r in table] == ["expert", "CautiousAgent"] and list(table[0]) == list(COLUMNS)
+    for row, folder in zip(table, ("expert", "CautiousAgent")):
+        runs = rows_without_wall_time(sweep / folder / "routes.csv")
+        rc = [float(r["route_completion"]) for r in runs]
+        assert float(row["rc_mean"]) == pytest.approx(np.mean(rc), abs=1e-4)
+        assert float(row["rc_std"]) == pytest.approx(np.std(rc, ddof=1), abs=1e-4)  # one route: per rep = per run
+        assert row["repetitions"] == "2" and row["routes"] == "1"
+    assert float(table[1]["rc_mean"]) < float(table[0]["rc_mean"])  # half the throttle: less far in 200 ticks
+    image = cv2.imread(str(sweep / "comparison.png"))
+    assert image is not None and image.shape[2] == 3
+
+
+def test_a_sweep_takes_several_agents_or_several_checkpoints(capsys):
+    assert main([str(SHORT), "--agent", "expert", "--agent", "policy", "--checkpoint", "a.pt",
+                 "--checkpoint", "b.pt"]) == 2
+    assert "several --agent or several --checkpoint" in capsys.readouterr().err
+
+
+def test_progress_draws_one_line_per_running_job():
+    """On a terminal, a parallel run's running jobs each hold a line below the finished ones."""
+    import io
+
+    from ctxdrive_sumo.cli.progress import ProgressCallback
+    from ctxdrive_sumo.hooks import RouteStart, RunInfo
+    run = RunInfo(scenario="s", scenario_path=Path("s"), out_dir=Path("o"), agent="a", seed=0,
+                  protocol="leaderboard-1.0", route_ids=("1", "2", "3"), repetitions=1)
+    routes = [RouteStart(run=run, route_id=r, repetition=0, index=i, plan=None, world=None, timeout_s=0.0)
+              for i, r in enumerate(run.route_ids)]
+    stream = io.StringIO()
+    progress = ProgressCallback(stream=stream, force=True)
+    progress.on_run_start(run)
+    progress.on_job_progress(routes[0], 10.0, 5.0, 1.0)
+    progress.on_job_progress(routes[1], 20.0, 8.0, 1.0)
+    assert redraw(stream) == ["[1/3] route 1", "[2/3] route 2"]
+    progress.on_route_end(routes[0], _Record())  # finished: its line is printed above the running ones
+    assert redraw(stream) == ["[1/3] route 1 Completed", "[2/3] route 2"]
+    assert stream.getvalue().endswith("\x1b[J")
+
+
+def redraw(stream) -> list[str]:
+    """The lines of the last redraw (cursor-up to erase-below), as 'index route [status]'."""
+    import re
+    last = re.split(r"\x1b\[\d+F|\r", stream.getvalue().rsplit("\x1b[J", 2)[-2])[-1]
+    lines = [line.replace("\x1b[K", "") for line in last.split("\n") if line]
+    return [f"{line.split(' |')[0]}{' ' + line.split('  ')[-1] if 'Completed' in line else ''}" for line in lines]
+
+
+class _Record:
+    status, route_completion_pct, sim_time_s, wall_time_s, extra = "Completed", 100.0, 60.0, 2.0, {}

@@ -253,6 +253,12 @@ class SumoSession:
             engine, self._engine = self._engine, None
             engine.close()
 
+    @property
+    def api(self):
+        """The running simulation's SUMO API (libsumo, or traci under ``--gui``), for the scripted
+        hazard events of :mod:`ctxdrive_sumo.sim.events`."""
+        return self._engine.api
+
     def run_bare(self, steps: int) -> None:
         """Step the scenario ``steps`` times with no ego and no subscriptions (the benchmark baseline)."""
         self._engine.run_bare(steps)
@@ -305,11 +311,15 @@ class SumoSession:
             raise SimulationError(f"SUMO step failed: {exc}") from None
 
     # -- the snapshot -------------------------------------------------------------------
-    def snapshot(self, tick: int, ego: EgoDynamicsState, control: Control) -> WorldSnapshot:
+    def snapshot(self, tick: int, ego: EgoDynamicsState, control: Control, extra_rows=()) -> WorldSnapshot:
         """The world at ``tick``: the ego from the dynamics (SUMO adds z and the lane it mapped
-        the ego to), the actors and lights from the subscriptions."""
+        the ego to), the actors and lights from the subscriptions.  ``extra_rows``: actors SUMO
+        does not hold (the scripted ones of :mod:`ctxdrive_sumo.sim.events`), as
+        :meth:`_InProcess.results` rows."""
         spec = self.ego_spec
         own, rows, tls = self._engine.results()
+        if extra_rows:
+            rows = sorted([*rows, *extra_rows], key=lambda row: row[0])
         if own is None:
             raise SimulationError("the ego vehicle left the SUMO simulation")
         z, lane_id, lane_pos = own
