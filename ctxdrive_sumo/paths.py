@@ -10,6 +10,7 @@ or virtual file systems such as ``/proc``.
 
 from __future__ import annotations
 
+import errno
 import hashlib
 import os
 import tempfile
@@ -97,19 +98,33 @@ def writable_file_parent(path: Path, option: str, keep: bool = True) -> Path:
     return path
 
 
+#: errno of a write that fails for want of room -> the reason :func:`atomic_write` gives
+_NO_ROOM = {errno.ENOSPC: "no space left on the device", errno.EDQUOT: "disk quota exceeded",
+            errno.EFBIG: "file too large (over the file-size limit of the process or the file system)"}
+
+
 def atomic_write(path: Path, write: Callable[[BinaryIO], object]) -> Path:
     """Call ``write(file)`` on a temp file in ``path``'s folder, fsync it and ``os.replace`` it onto
-    ``path``: a kill leaves the old file or the new one, never half a file.  Returns ``path``."""
+    ``path``: a kill leaves the old file or the new one, never half a file.  Returns ``path``.
+
+    A full disk, an exhausted quota or a file-size limit (ENOSPC, EDQUOT, EFBIG) raises
+    :class:`UserError` ``"{path}: cannot write the file: {reason}"``; the temp file is removed
+    and the old file at ``path``, if any, is left as it was."""
     path = Path(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     try:
-        with os.fdopen(fd, "wb") as f:
-            write(f)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+        try:
+            with os.fdopen(fd, "wb") as f:
+                write(f)
+                f.flush()
+                os.fsync(f.fileno())
+            os.replace(tmp, path)
+        except BaseException:
+            Path(tmp).unlink(missing_ok=True)
+            raise
+    except OSError as exc:
+        if exc.errno in _NO_ROOM:
+            raise UserError(f"{path}: cannot write the file: {_NO_ROOM[exc.errno]}") from None
         raise
     return path
 

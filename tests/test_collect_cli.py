@@ -3,6 +3,11 @@
 from __future__ import annotations
 
 import json
+import os
+import resource
+import signal
+import subprocess
+import sys
 
 import pytest
 
@@ -62,3 +67,35 @@ def test_summary_counts(capsys, small_dataset):
     out = capsys.readouterr().out
     assert out.startswith("3 route(s) (0 failed by the expert)") and "town01" in out and "town02" in out
     assert (small_dataset.parent / "s.png").stat().st_size > 1000
+
+
+def _limited_file_size(limit_bytes: int):
+    """For a subprocess: files may grow to ``limit_bytes``; a write past it fails with EFBIG (SIGXFSZ,
+    which would kill the process, ignored), as a write to a full disk fails with ENOSPC."""
+    def set_limit():
+        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+        resource.setrlimit(resource.RLIMIT_FSIZE, (limit_bytes, limit_bytes))
+    return set_limit
+
+
+def test_write_error_names_the_file_keeps_finished_routes_and_resumes(capsys, small_dataset, tmp_path):
+    done = small_dataset / "town01_train_tiny" / "town01_train_tiny"
+    size4, size1 = ((done / f"route{r}_rep0" / "log.npz").stat().st_size for r in ("4", "1"))
+    assert size4 < size1  # route 4 is driven first and fits under the limit, route 1's log does not
+    out = tmp_path / "data"
+    argv = [TOWN01, "--out", str(out), "--route-ids", "4,1", "-q"]
+    run = subprocess.run([sys.executable, "-c", "import sys; from ctxdrive_sumo.cli.collect import main; "
+                          "sys.exit(main())", *argv], capture_output=True, text=True, cwd=REPO,
+                         env={**os.environ, "PYTHONDONTWRITEBYTECODE": "1"},
+                         preexec_fn=_limited_file_size((size4 + size1) // 2))
+    err = run.stderr.strip()
+    assert run.returncode == 2 and "\n" not in err, run.stderr
+    assert err == f"sumo-collect: error: {out / 'town01_train_tiny' / 'route1_rep0' / 'log.npz'}: cannot write " \
+                  "the file: file too large (over the file-size limit of the process or the file system)"
+    folder = out / "town01_train_tiny"
+    assert (folder / "route4_rep0" / "log.npz").read_bytes() == (done / "route4_rep0" / "log.npz").read_bytes()
+    assert not list(folder.rglob("*.tmp")) and not (folder / "route1_rep0" / "meta.json").exists()
+    assert main(argv) == 0  # the same command, with room, finishes the dataset
+    for route in ("4", "1"):
+        name = f"route{route}_rep0/log.npz"
+        assert (folder / name).read_bytes() == (done / name).read_bytes()
