@@ -111,7 +111,7 @@ def closed_loop(out: Path, name: str, agent: str, p: Profile, checkpoint: Path |
     run = out / f"eval_{name}"
     if not (run / "routes.csv").exists() or len(read_routes_csv(run / "routes.csv")) < len(p.heldout_routes):
         args = [str(REPO / "scenarios" / "town05_short.sumocfg"), "--route-ids", ",".join(p.heldout_routes),
-                "--agent", agent, "--out", str(run), "--sumo-process", "in-process", "-q"]
+                "--agent", agent, "--out", str(run), "-q"]
         if (run / "routes.csv").exists():
             args.append("--resume")
         if checkpoint is not None:
