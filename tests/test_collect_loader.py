@@ -11,6 +11,7 @@ import pytest
 
 from ctxdrive_sumo.collect import DatasetError, Perturbation, SceneLogDataset
 from ctxdrive_sumo.collect.log import read_log
+from ctxdrive_sumo.errors import UserError
 from ctxdrive_sumo.frames import world_to_ego
 from ctxdrive_sumo.sensors.classes import BevClass
 from ctxdrive_sumo.sensors.config import SensorConfig
@@ -57,8 +58,10 @@ def test_labels_are_the_logged_future_poses_in_the_ego_frame(ds, small_dataset):
     short = SceneLogDataset([small_dataset], sensors=(), horizon=2)
     j = next(i for i in range(len(short)) if short.route_and_frame(i) == (r, k))
     np.testing.assert_array_equal(short.sample(j)["waypoints"], s["waypoints"][:2])
-    with pytest.raises(ValueError, match="horizon"):
+    with pytest.raises(UserError, match=r"^horizon 6 must lie in 1\.\.4 \(the horizon of the data in .*small_dataset"):
         SceneLogDataset([small_dataset], sensors=(), horizon=6)
+    with pytest.raises(UserError, match="unknown sensor name.s. rgb_top; valid names: bev, rgb_left"):
+        SceneLogDataset([small_dataset], sensors=("bev", "rgb_top"))
 
 
 def _rigid(points, p: Perturbation) -> np.ndarray:

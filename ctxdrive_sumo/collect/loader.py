@@ -25,6 +25,7 @@ import numpy as np
 from ctxdrive_sumo.collect.labels import Perturbation, label_valid, noisy_labels, target_point, waypoints
 from ctxdrive_sumo.collect.log import FLAG_NOISE, DatasetError, SceneLog, read_log
 from ctxdrive_sumo.collect.recorder import META_NAME, log_matches_meta
+from ctxdrive_sumo.errors import UserError
 from ctxdrive_sumo.sensors.config import SensorConfig
 
 DEFAULT_SENSORS = ("rgb_left", "rgb_front", "rgb_right", "bev")
@@ -78,9 +79,10 @@ class SceneLogDataset:
     Args:
         roots: data folders written by ``sumo-collect``.
         sensors: SensorSuite names to render (``rgb_*`` (H, W, 3) uint8, ``bev`` (H, W) uint8,
-            ``semantic_*`` (H, W) uint8, ``depth_*`` (H, W) float32).
+            ``semantic_*`` (H, W) uint8, ``depth_*`` (H, W) float32); an unknown name is a UserError.
         sensor_config: the rig and resolutions (default ``SensorConfig()``).
-        horizon: waypoints per label (default and maximum: the data's horizon).
+        horizon: waypoints per label (default and maximum: the data's horizon; outside 1..that
+            a UserError).
         include_failed: keep routes the expert failed.
         include_noisy: keep frames whose label window overlaps a noise burst.
         towns: keep only these towns (None: all).
@@ -100,7 +102,8 @@ class SceneLogDataset:
         from ctxdrive_sumo.sensors.suite import sensor_names
         unknown = [n for n in self.sensor_names if n not in sensor_names(self.sensor_config)]
         if unknown:
-            raise ValueError(f"unknown sensor name(s) {unknown}; valid: {', '.join(sensor_names(self.sensor_config))}")
+            raise UserError(f"unknown sensor name(s) {', '.join(unknown)}; valid names: "
+                            f"{', '.join(sensor_names(self.sensor_config))}")
         self.meta: list[dict] = []
         self._logs: list[SceneLog] = []
         self._folders: list[Path] = []
@@ -117,8 +120,8 @@ class SceneLogDataset:
         data_h = {int(m["horizon"]) for m in self.meta}
         self.horizon = int(horizon) if horizon is not None else min(data_h, default=4)
         if self.horizon < 1 or (data_h and self.horizon > min(data_h)):
-            raise ValueError(f"horizon {self.horizon} must lie in 1..{min(data_h, default=self.horizon)} "
-                             f"(the data's horizon)")
+            raise UserError(f"horizon {self.horizon} must lie in 1..{min(data_h, default=max(self.horizon, 1))} "
+                            f"(the horizon of the data in {', '.join(str(r) for r in roots)})")
         self._index = self._build_index(include_noisy)
         self.towns_of_frames = np.array([self.meta[r]["town"] for r in self._index[:, 0]], dtype=str) \
             if len(self._index) else np.zeros(0, dtype=str)

@@ -105,8 +105,8 @@ class LogBuilder:
         self.command.append(int(command))
         self.flags.append(int(flags))
         # the rows the snapshot's Actors was made from (session order): the same numbers, no arrays built
-        rows = snap.actors._rows
-        for aid, type_id, kind, x, y, z, yaw, speed, length, width, height, lane, lane_pos, signals in rows:
+        for row in snap.actors.rows:
+            aid, type_id, kind, x, y, z, yaw, speed, length, width, height, lane, lane_pos, signals = row
             self.actor_f.append((x, y, z, yaw, speed, length, width, height, lane_pos))
             self.actor_i.append((self._s(aid), self._s(type_id), int(kind), self._s(lane), int(signals)))
         self.actor_start.append(len(self.actor_f))

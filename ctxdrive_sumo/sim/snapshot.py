@@ -93,6 +93,12 @@ class Actors:
     def __len__(self) -> int:
         return len(self._rows)
 
+    @property
+    def rows(self) -> tuple[tuple, ...]:
+        """The rows the actors were made from (see ``__init__``), in order: for code that stores
+        them (scene logs) without building the per-column arrays."""
+        return self._rows
+
     def __repr__(self) -> str:
         return f"Actors({', '.join(self.ids)})"
 
