@@ -12,6 +12,8 @@ from pathlib import Path
 from typing import Sequence
 
 from ctxdrive_sumo.errors import UserError
+from ctxdrive_sumo.events.report import EventsCsvWriter
+from ctxdrive_sumo.events.spec import route_events
 from ctxdrive_sumo.hooks import Callback, RouteStart, RunInfo
 from ctxdrive_sumo.monitor import Monitor, protocol_config
 from ctxdrive_sumo.routes import RoutePlan
@@ -29,6 +31,8 @@ def finalize_record(route: RouteStart, outcome: RouteOutcome):
     extra = {"agent_time_s": outcome.agent_time_s}
     if outcome.error:
         extra["error"] = outcome.error
+    if outcome.events:
+        extra["events"] = list(outcome.events)
     return outcome.record.with_run_info(route, wall_time_s=outcome.wall_time_s, **extra)
 
 
@@ -44,6 +48,7 @@ def evaluate(opts, scenario: Scenario, world: WorldMap, plans: Sequence[RoutePla
     workers = getattr(opts, "workers", 1)
     parallel = workers > 1 or getattr(opts, "ray", None) is not None
     max_ticks = getattr(opts, "max_ticks", None)
+    events = {} if getattr(opts, "no_events", False) else route_events(scenario.routes_path, world, plans)
     protocol = protocol_config(opts.protocol)
     seed = opts.seed if opts.seed is not None else scenario.seed
     run = RunInfo(scenario=scenario.name, scenario_path=scenario.cfg_path, out_dir=Path(out_dir),
@@ -65,8 +70,10 @@ def evaluate(opts, scenario: Scenario, world: WorldMap, plans: Sequence[RoutePla
     if opts.video and not parallel:  # with workers, each job process writes its routes' videos
         from ctxdrive_sumo.sensors.debug import VideoWriterCallback
         callbacks.append(VideoWriterCallback(run.out_dir / "videos"))
+    if events:  # events.csv, for runs with hazard events
+        callbacks.append(EventsCsvWriter(run.out_dir, prior_records=previous))
     callbacks.extend(extra_callbacks)
-    config = EpisodeConfig(gui=opts.gui, max_ticks=max_ticks)
+    config = EpisodeConfig(gui=opts.gui, max_ticks=max_ticks, events=events)
     if parallel:
         new = _evaluate_parallel(opts, scenario, world, plans, run, config, callbacks, done, workers, writer)
     else:

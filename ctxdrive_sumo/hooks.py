@@ -57,6 +57,7 @@ class StepInfo:
     events: Sequence[Any]  # monitor events raised at this tick
     route_completion_pct: float
     wall_time_s: float
+    event: str = ""  # the type of the hazard event running at this tick ('' when none)
 
 
 class Callback:

@@ -15,7 +15,7 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass, field
-from typing import Callable, Sequence
+from typing import Callable, Mapping, Sequence
 
 from ctxdrive_sumo.agents.api import AgentRoute, Observation, yaw_to_compass
 from ctxdrive_sumo.contact import ContactModel
@@ -27,6 +27,7 @@ from ctxdrive_sumo.routes.plan import RoutePlan
 from ctxdrive_sumo.routes.target import TargetPlannerConfig, TargetPointPlanner
 from ctxdrive_sumo.scenario import Scenario
 from ctxdrive_sumo.sim.dynamics import EgoVehicleSpec, step_bicycle
+from ctxdrive_sumo.sim.events import EventDirector
 from ctxdrive_sumo.sim.session import SessionConfig, SumoSession
 from ctxdrive_sumo.sim.snapshot import WorldSnapshot
 from ctxdrive_sumo.world.map import WorldMap
@@ -44,6 +45,8 @@ class EpisodeConfig:
     gui: bool = False
     context_radius_m: float = 60.0
     max_ticks: int | None = None  # stop a route after this many ticks (benchmarks, smoke runs)
+    #: route id -> its hazard events (``events.spec.RouteEvent``), driven by ``sim.events``; none: no events
+    events: Mapping[str, tuple] = field(default_factory=dict)
 
 
 @dataclass(frozen=True)
@@ -55,6 +58,7 @@ class RouteOutcome:
     wall_time_s: float
     agent_time_s: float
     error: str = ""  # what crashed, for "Failed - Agent crashed" / "Failed - Simulation crashed"
+    events: tuple = ()  # per hazard event of the route, what happened (``EventDirector.outcomes``)
 
 
 def agent_route(plan: RoutePlan, world: WorldMap, privileged: bool) -> AgentRoute:
@@ -90,6 +94,7 @@ class _Progress:
     snap: WorldSnapshot | None = None
     tick: int = 0
     agent_s: float = 0.0
+    director: EventDirector | None = None
 
 
 class _AgentCrashed(Exception):
@@ -110,6 +115,9 @@ def _drive(session: SumoSession, route: RouteStart, agent, monitor, sensor_suite
     session.step()  # let SUMO insert the initial background population
     ego = session.spawn_ego(route.plan)
     session.step()  # the ego is inserted by this step
+    events = config.events.get(route.plan.route_id, ())
+    director = progress.director = EventDirector(session.api, world, route.plan, events, session.config.seed,
+                                                 dt) if events else None
     try:
         if hasattr(agent, "set_route"):
             agent.set_route(agent_route(route.plan, world, privileged))
@@ -117,7 +125,8 @@ def _drive(session: SumoSession, route: RouteStart, agent, monitor, sensor_suite
         raise _AgentCrashed(f"{type(exc).__name__} in set_route: {exc}") from exc
     control, tick, wall0 = Control(), 0, time.perf_counter()
     while True:
-        snap = progress.snap = session.snapshot(tick, ego, control)
+        snap = progress.snap = session.snapshot(tick, ego, control,
+                                                director.extra_rows() if director is not None else ())
         sensors = sensor_suite.render(snap) if sensor_suite is not None else {}
         obs = build_observation(snap, planner, world, sensors, privileged)
         t0 = time.perf_counter()
@@ -129,14 +138,19 @@ def _drive(session: SumoSession, route: RouteStart, agent, monitor, sensor_suite
             progress.agent_s += time.perf_counter() - t0
         if not isinstance(control, Control):
             raise _AgentCrashed(f"run_step returned {type(control).__name__}, not Control")
+        if director is not None:
+            control = director.perturb(tick, control)  # ControlLoss
         more = tick < max_ticks
         if more:
             ego = contact.resolve(snap, step_bicycle(ego, control, config.ego, dt))
             session.apply_ego(ego)
+            if director is not None:
+                director.update(tick, ego.x, ego.y, ego.yaw, ego.speed_mps, config.ego.length_m)
         verdict = monitor.update(snap)
         if callbacks:
             _call(callbacks, "on_step", StepInfo(route, snap, obs, control, verdict.events,
-                                                 verdict.route_completion_pct, time.perf_counter() - wall0))
+                                                 verdict.route_completion_pct, time.perf_counter() - wall0,
+                                                 director.active_type if director is not None else ""))
         if verdict.done or not more:
             return
         session.step()
@@ -169,8 +183,9 @@ def run_episode(scenario: Scenario, world: WorldMap, route: RouteStart, agent, m
     finally:
         session.close()
     record = monitor.finish(progress.snap, status_override=status)
+    events = tuple(progress.director.outcomes()) if progress.director is not None else ()
     return RouteOutcome(record=record, ticks=progress.tick, wall_time_s=time.perf_counter() - wall0,
-                        agent_time_s=progress.agent_s, error=error)
+                        agent_time_s=progress.agent_s, error=error, events=events)
 
 
 def run_routes(run: RunInfo, scenario: Scenario, world: WorldMap, plans: Sequence[RoutePlan], agent,

@@ -47,6 +47,7 @@ class EvalOptions:
     max_ticks: int | None = None  # stop every route after this many ticks (tests, smoke runs)
     ray: str | None = None  # --ray: a Ray cluster's address, '' for a local Ray; None: no Ray
     sweep: tuple[tuple[str, str | None], ...] = ()  # several (agent, config): one run each (sweep.py)
+    no_events: bool = False  # --no-events: leave out the hazard events of <stem>.events.json
 
     def __post_init__(self):
         if self.repetitions < 1:
@@ -92,6 +93,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--max-ticks", type=int, help=argparse.SUPPRESS)  # smoke runs: cut every route
     p.add_argument("--check", action="store_true", help="plan and describe the routes without driving them")
     p.add_argument("--video", action="store_true", help="write an MP4 per route (BEV + cameras) into the run folder")
+    p.add_argument("--no-events", action="store_true",
+                   help="leave out the hazard events of <stem>.events.json beside the route file")
     p.add_argument("-q", "--quiet", action="store_true", help="no progress bars, no table")
     return p
 
@@ -116,7 +119,7 @@ def parse_options(argv: list[str] | None) -> EvalOptions:
                        out=a.out, agent=pairs[0][0], agent_config=pairs[0][1], protocol=a.protocol,
                        resume=a.resume, gui=a.gui, check=a.check, video=a.video, quiet=a.quiet,
                        workers=workers, max_ticks=a.max_ticks, ray=a.ray,
-                       sweep=tuple(pairs) if len(pairs) > 1 else ())
+                       sweep=tuple(pairs) if len(pairs) > 1 else (), no_events=a.no_events)
 
 
 def select_routes(specs, route_ids, source: Path):
@@ -130,19 +133,22 @@ def select_routes(specs, route_ids, source: Path):
     return [by_id[r] for r in route_ids]
 
 
-def check_routes(scenario, world, specs, out=sys.stdout) -> int:
-    """Plan every route and print its summary (with its length against its key-point polyline);
-    returns 0, or 2 when any route has a problem (it cannot be planned, or it has a detour)."""
+def check_routes(scenario, world, specs, out=sys.stdout, events=()) -> int:
+    """Plan every route and print its summary (with its length against its key-point polyline)
+    and the hazard ``events`` (EventSpecs) attached to it; returns 0, or 2 when any route has a
+    problem (it cannot be planned, or it has a detour)."""
     from ctxdrive_sumo.errors import RouteError
+    from ctxdrive_sumo.events.spec import attach_events
     from ctxdrive_sumo.routes import plan_route
     from ctxdrive_sumo.routes.summary import summarize
     out.write(f"{scenario.cfg_path.name}: {len(specs)} route(s) in {scenario.routes_path.name}\n")
     out.write(f"{'route':>8} {'length_m':>9} {'keypts':>6} {'kp_len_m':>9} {'ratio':>5} {'junct':>5} "
               f"{'lights':>6} {'stops':>5} {'left':>4} {'right':>5} {'lanechg':>7}  problem\n")
-    problems = 0
+    problems, lines = 0, []
     for spec in specs:
         try:
-            s = summarize(plan_route(world, spec), world)
+            plan = plan_route(world, spec)
+            s = summarize(plan, world)
         except RouteError as exc:
             problems += 1
             out.write(f"{spec.route_id:>8} {'-':>9} {len(spec.keypoints):>6} {'':>9} {'':>5} {'':>5} {'':>6} "
@@ -153,6 +159,11 @@ def check_routes(scenario, world, specs, out=sys.stdout) -> int:
         out.write(f"{s.route_id:>8} {s.length_m:9.1f} {s.keypoints:>6} {s.keypoint_length_m:9.1f} "
                   f"{s.length_ratio:5.2f} {s.junctions:>5} {s.signalized:>6} {s.stop_controlled:>5} "
                   f"{s.left_turns:>4} {s.right_turns:>5} {s.lane_changes:>7}  {problem}\n")
+        attached = attach_events(plan, world, events) if events else ()
+        lines.append(f"{s.route_id:>8}  " + (", ".join(f"{e.spec.event_id} {e.spec.type} at {e.s_m:.0f} m"
+                                                       for e in attached) or "-") + "\n")
+    if events:
+        out.write(f"hazard events ({len(events)} in the events file):\n" + "".join(lines))
     return 2 if problems else 0
 
 
@@ -173,7 +184,8 @@ def run(opts: EvalOptions) -> int:
     specs = select_routes(scenario.read_routes(), opts.route_ids, scenario.routes_path)
     world = load_world(scenario.net_path, scenario.additional_files)
     if opts.check:
-        return check_routes(scenario, world, specs)
+        from ctxdrive_sumo.events.spec import scenario_events
+        return check_routes(scenario, world, specs, events=() if opts.no_events else scenario_events(scenario.routes_path))
     plans = [plan_route(world, spec) for spec in specs]  # a bad route fails before anything runs
     if opts.sweep:
         return _run_sweep(opts, scenario, world, plans)

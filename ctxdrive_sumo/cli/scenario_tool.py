@@ -90,7 +90,8 @@ def cmd_check(args: argparse.Namespace) -> int:
 
     scenario = load_scenario(args.scenario, args.routes)
     world = load_world(scenario.net_path, scenario.additional_files)
-    return check_routes(scenario, world, scenario.read_routes())
+    from ctxdrive_sumo.events.spec import scenario_events
+    return check_routes(scenario, world, scenario.read_routes(), events=scenario_events(scenario.routes_path))
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -99,7 +100,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("build", help="regenerate towns, traffic and route sets")
     p.add_argument("towns", nargs="*", metavar="TOWN", help="town names (default: all)")
     p.add_argument("--out", default="scenarios", help="output folder (default: scenarios)")
-    p.add_argument("--parts", default="", help="comma list of net,obstacles,traffic,routes,cfg")
+    p.add_argument("--parts", default="", help="comma list of net,obstacles,traffic,routes,cfg,events")
     p.set_defaults(func=cmd_build)
     p = sub.add_parser("make-routes", help="regenerate only the ego route sets")
     p.add_argument("towns", nargs="*", metavar="TOWN")

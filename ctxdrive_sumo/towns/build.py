@@ -3,7 +3,7 @@
 Outputs in ``out_dir`` (normally ``scenarios/``):
 ``src/<town>/`` (plain XML + ``.netccfg``), ``<town>.net.xml``, ``<town>.obstacles.add.xml``,
 ``<town>.vehicles.rou.xml``, ``<town>.persons.rou.xml``, and per route set
-``<stem>.sumocfg`` + ``<stem>.routes.xml``.
+``<stem>.sumocfg`` + ``<stem>.routes.xml`` + ``<stem>.events.json`` (hazard events, ``towns/events.py``).
 """
 
 from __future__ import annotations
@@ -15,8 +15,9 @@ from ctxdrive_sumo.towns import egoroutes, obstacles, sumo_tools, traffic
 from ctxdrive_sumo.towns.config import TownConfig
 from ctxdrive_sumo.towns.roadgraph import RoadGraph
 
-PARTS = ("net", "obstacles", "traffic", "routes", "cfg")
+PARTS = ("net", "obstacles", "traffic", "routes", "cfg", "events")
 TIME_TO_TELEPORT_S = 240
+EVENTS_SEED = 18  # the hazard events' placement (towns/events.py)
 
 
 def read_net(path: Path):
@@ -66,6 +67,14 @@ def build_town(cfg: TownConfig, out_dir: Path, parts: tuple[str, ...] = PARTS,
             path = out_dir / f"{spec.stem}.sumocfg"
             path.write_text(sumocfg_text(name), encoding="utf-8")
             files[f"{spec.stem}.sumocfg"] = path
+    if "events" in parts:
+        from ctxdrive_sumo.towns.events import build_events
+        from ctxdrive_sumo.world.map import load_world
+        world = load_world(net_path)
+        for spec in cfg.route_sets:
+            path = files[f"{spec.stem}.events"] = out_dir / f"{spec.stem}.events.json"
+            n = build_events(out_dir / f"{spec.stem}.routes.xml", world, name, EVENTS_SEED, path)
+            log(f"{spec.stem}: {n} hazard events")
     return files
 
 
