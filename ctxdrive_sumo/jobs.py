@@ -13,6 +13,7 @@ processes.
 
 from __future__ import annotations
 
+import argparse
 import os
 import sys
 from dataclasses import dataclass
@@ -43,6 +44,17 @@ def check_workers(workers: int, option: str = "--workers") -> int:
         raise UserError(f"{option} must lie in 1..{limit} ({MAX_WORKERS_PER_CORE} x {usable_cores()} cores), "
                         f"got {workers}")
     return workers
+
+
+def workers_arg(text: str) -> int:
+    """``--workers``: a whole number, or ``auto``: one job process per usable core (each job is one
+    single-threaded SUMO, so this fills the machine without oversubscribing it)."""
+    if text == "auto":
+        return usable_cores()
+    try:
+        return int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number or auto, got {text!r}") from None
 
 
 def torch_threads(workers: int) -> int:

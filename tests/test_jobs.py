@@ -87,10 +87,16 @@ def test_gui_with_workers_is_refused(capsys):
 
 
 def test_check_workers():
+    from ctxdrive_sumo.cli.evaluate import parse_options
     cores = usable_cores()
     assert check_workers(1) == 1 and check_workers(MAX_WORKERS_PER_CORE * cores) == MAX_WORKERS_PER_CORE * cores
     with pytest.raises(UserError):
         check_workers(0)
+    assert parse_options([str(SHORT), "--workers", "auto"]).workers == cores
+    assert parse_options([str(SHORT)]).workers == 1  # the one-process run unless asked
+    with pytest.raises(SystemExit) as exc:
+        parse_options([str(SHORT), "--workers", "many"])
+    assert exc.value.code == 2
 
 
 
@@ -250,7 +256,7 @@ def test_ray_bad_input_exits_2(tmp_path, capsys, monkeypatch):
         port = s.getsockname()[1]
     out = tmp_path / "run"
     base = [str(SHORT), "--route-ids", "1", "--out", str(out), "--max-ticks", "10", "-q"]
-    if pytest.importorskip is not None and _has_ray():
+    if _has_ray():
         assert main([*base, "--ray", f"127.0.0.1:{port}"]) == 2
         err = capsys.readouterr().err.strip().splitlines()
         assert len(err) == 1 and "cannot reach the Ray cluster" in err[0]

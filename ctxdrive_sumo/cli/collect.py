@@ -15,6 +15,7 @@ import sys
 from pathlib import Path
 
 from ctxdrive_sumo.errors import UserError, run_command
+from ctxdrive_sumo.jobs import workers_arg
 
 PROG = "sumo-collect"
 
@@ -34,8 +35,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--noise", type=float, default=0.0,
                    help="probability per second of a 1 s steering/speed noise burst (DART-like; default 0)")
     p.add_argument("--max-ticks", type=int, help=argparse.SUPPRESS)  # smoke runs: cut every route
-    p.add_argument("--workers", type=int, default=1, metavar="N",
-                   help="job processes driving routes side by side, one SUMO each (default 1; as sumo-eval)")
+    p.add_argument("--workers", type=workers_arg, default=1, metavar="N",
+                   help="job processes driving routes side by side, one SUMO each (default 1; auto: one "
+                        "per core; as sumo-eval)")
     p.add_argument("-q", "--quiet", action="store_true", help="no progress bars, no summary")
     return p
 

@@ -21,6 +21,7 @@ from datetime import datetime, timezone
 from pathlib import Path
 
 from ctxdrive_sumo.errors import UserError, run_command
+from ctxdrive_sumo.jobs import workers_arg
 
 DEFAULT_REPORTS = Path("reports")
 
@@ -84,9 +85,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="scoring protocol (longest6: stop-sign penalty 1.0)")
     p.add_argument("--resume", action="store_true", help="continue the run in --out; finished routes are kept")
     p.add_argument("--gui", action="store_true", help="watch the run in sumo-gui (needs the gui extra)")
-    p.add_argument("--workers", type=int, metavar="N",
+    p.add_argument("--workers", type=workers_arg, metavar="N",
                    help="job processes driving routes side by side, one SUMO each (default 1; with "
-                        "--ray: this machine's cores); as many as the cores is fastest")
+                        "--ray: this machine's cores); auto: one per core, the fastest")
     p.add_argument("--ray", nargs="?", const="", metavar="ADDRESS",
                    help="drive the jobs as Ray tasks: on the cluster at ADDRESS (HOST:PORT, auto), or on a "
                         "local Ray without ADDRESS (needs the ray extra; scenario files on a shared path)")
