@@ -147,3 +147,38 @@ def test_parked_car_stands_between_the_ego_and_the_pedestrian(places):
     parked, walker = ids[ACTOR_PREFIX + "e1.parked"], ids[ACTOR_PREFIX + "e1.crosser"]
     assert first[1] < parked[1] < walker[1]  # between the ego and the pedestrian
     assert parked[2] < -1.6 - 1.6 and walker[2] < -1.6 - 1.6  # both beside the lane, on the right
+
+
+def test_sumo_eval_and_collect_with_an_events_file(places, tmp_path):
+    """The events file beside the routes is picked up: events.csv in the run folder, frames flagged
+    while the event runs; --no-events leaves it out."""
+    import csv
+    import json
+    import shutil
+
+    from ctxdrive_sumo.cli.evaluate import main
+    from ctxdrive_sumo.collect.log import FLAG_EVENT, read_log
+    from ctxdrive_sumo.collect.run import CollectOptions, collect
+    from ctxdrive_sumo.events.spec import events_text
+
+    folder = tmp_path / "s"
+    shutil.copytree(places["straight"].parent, folder, ignore=shutil.ignore_patterns("light*", "prio*", "turn*"))
+    cfg = folder / "straight.sumocfg"
+    (folder / "straight.events.json").write_text(
+        events_text("straight", [EventSpec("e7", "FollowLeadingVehicle", 80.0, -1.6, 0.0, 0.0)]))
+    assert main([str(cfg), "--out", str(tmp_path / "run"), "-q"]) == 0
+    rows = list(csv.DictReader((tmp_path / "run" / "events.csv").open()))
+    assert [(r["route_id"], r["event_id"], r["type"], r["triggered"], r["completed"]) for r in rows] == [
+        ("0", "e7", "FollowLeadingVehicle", "1", "1")]
+    assert 9.0 < float(rows[0]["start_time_s"]) < float(rows[0]["end_time_s"])
+    assert main([str(cfg), "--out", str(tmp_path / "plain"), "--no-events", "-q"]) == 0
+    assert not (tmp_path / "plain" / "events.csv").exists()
+
+    (meta,) = collect(CollectOptions(scenarios=(cfg,), out=tmp_path / "data", quiet=True))
+    folder = tmp_path / "data" / "straight" / "route0_rep0"
+    log = read_log(folder / "log.npz")
+    (event,) = json.loads((folder / "meta.json").read_text())["events"]
+    flagged = (log.arrays["flags"] & FLAG_EVENT) != 0
+    ticks = log.arrays["tick"]
+    assert flagged.any() and not flagged.all()
+    assert np.all(flagged == ((ticks >= event["start_tick"]) & (ticks < event["end_tick"])))

@@ -38,6 +38,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--workers", type=workers_arg, default=1, metavar="N",
                    help="job processes driving routes side by side, one SUMO each (default 1; auto: one "
                         "per core; as sumo-eval)")
+    p.add_argument("--no-events", action="store_true",
+                   help="leave out the hazard events of <stem>.events.json beside the route file")
     p.add_argument("-q", "--quiet", action="store_true", help="no progress bars, no summary")
     return p
 
@@ -52,7 +54,7 @@ def parse_options(argv: list[str]):
         raise UserError(f"--route-ids: {exc}") from None
     return CollectOptions(scenarios=tuple(a.scenarios), out=a.out, route_ids=ids, repetitions=a.repetitions,
                           seed=a.seed, hz=a.hz, horizon=a.horizon, render=a.render, noise=a.noise, quiet=a.quiet,
-                          max_ticks=a.max_ticks, workers=a.workers)
+                          max_ticks=a.max_ticks, workers=a.workers, no_events=a.no_events)
 
 
 def summary_main(argv: list[str]) -> int:

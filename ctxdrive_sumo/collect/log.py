@@ -46,8 +46,10 @@ from ctxdrive_sumo.sim.snapshot import Actors, EgoState, WorldSnapshot
 LOG_FORMAT = 1
 EGO_COLUMNS = ("x", "y", "z", "yaw", "speed_mps", "accel_mps2", "steer_rad", "length", "width", "height", "lane_pos")
 FLAG_JUNCTION, FLAG_LIGHT, FLAG_VEHICLE, FLAG_PEDESTRIAN, FLAG_NOISE = 1, 2, 4, 8, 16
+#: a hazard event runs at the frame (its type: the route's meta.json "events", by tick)
+FLAG_EVENT = 32
 FLAG_NAMES = {FLAG_JUNCTION: "junction", FLAG_LIGHT: "light", FLAG_VEHICLE: "vehicle",
-              FLAG_PEDESTRIAN: "pedestrian", FLAG_NOISE: "noise"}
+              FLAG_PEDESTRIAN: "pedestrian", FLAG_NOISE: "noise", FLAG_EVENT: "event"}
 _SHAPES = {"tick": (1, np.int64), "ego": (2, np.float64), "ego_lane": (1, np.int32), "control": (2, np.float64),
            "applied": (2, np.float64), "target": (2, np.float64), "command": (1, np.int8), "flags": (1, np.uint8),
            "actor_start": (1, np.int64), "actor_f": (2, np.float64), "actor_i": (2, np.int32),

@@ -16,8 +16,8 @@ import shutil
 from pathlib import Path
 from typing import Any, Callable, Mapping
 
-from ctxdrive_sumo.collect.log import (FLAG_JUNCTION, FLAG_LIGHT, FLAG_NOISE, FLAG_PEDESTRIAN, FLAG_VEHICLE,
-                                       LOG_FORMAT, LogBuilder, write_log)
+from ctxdrive_sumo.collect.log import (FLAG_EVENT, FLAG_JUNCTION, FLAG_LIGHT, FLAG_NOISE, FLAG_PEDESTRIAN,
+                                       FLAG_VEHICLE, LOG_FORMAT, LogBuilder, write_log)
 from ctxdrive_sumo.collect.noise import CollectionDriver
 from ctxdrive_sumo.hooks import Callback, RouteStart, StepInfo
 from ctxdrive_sumo.paths import atomic_write_text, file_sha256
@@ -86,7 +86,7 @@ class SceneRecorder(Callback):
         if snap.tick % self.every_ticks == 0:
             f = d.flags
             bits = (FLAG_JUNCTION * f.junction) | (FLAG_LIGHT * f.light) | (FLAG_VEHICLE * f.vehicle) \
-                | (FLAG_PEDESTRIAN * f.pedestrian)
+                | (FLAG_PEDESTRIAN * f.pedestrian) | (FLAG_EVENT * bool(step.event))
             obs = step.observation
             self._log.add(snap, d.expert_control, step.control, obs.target_point_world[:2], obs.target_point,
                           obs.command, bits)
@@ -110,5 +110,7 @@ class SceneRecorder(Callback):
                 "wall_time_s": float(record.wall_time_s), "log": LOG_NAME,
                 "log_bytes": (folder / LOG_NAME).stat().st_size, "log_sha256": file_sha256(folder / LOG_NAME),
                 "rendered": self.render is not None}
+        if record.extra.get("events"):  # the route's hazard events: type, start and end tick, ...
+            meta["events"] = list(record.extra["events"])
         atomic_write_text(folder / META_NAME, json.dumps(meta, indent=1, sort_keys=True) + "\n")
         self.finished.append(meta)

@@ -47,6 +47,7 @@ class CollectOptions:
     quiet: bool = False
     max_ticks: int | None = None  # stop each route after this many ticks (tests, smoke runs)
     workers: int = 1  # job processes driving routes side by side (jobs.py)
+    no_events: bool = False  # leave out the hazard events of <stem>.events.json
 
     def __post_init__(self):
         if not self.scenarios:
@@ -166,7 +167,9 @@ def _collect_scenario(opts: CollectOptions, out: Path, scenario, world, plans, e
     run = RunInfo(scenario=scenario.name, scenario_path=scenario.cfg_path, out_dir=scenario_dir, agent="expert",
                   seed=seed, protocol=protocol.name, route_ids=tuple(p.route_id for p in plans),
                   repetitions=opts.repetitions)
-    config = EpisodeConfig(max_ticks=opts.max_ticks)
+    from ctxdrive_sumo.events.spec import route_events
+    events = {} if opts.no_events else route_events(scenario.routes_path, world, plans)
+    config = EpisodeConfig(max_ticks=opts.max_ticks, events=events)
     meta = {"scenario": scenario.name, "scenario_file": _file_entry(scenario.cfg_path, scenario_dir),
             "network": _file_entry(scenario.net_path, scenario_dir),
             "additional": [_file_entry(p, scenario_dir) for p in scenario.additional_files],
