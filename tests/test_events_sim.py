@@ -19,6 +19,7 @@ from ctxdrive_sumo.monitor.events import EventType
 from ctxdrive_sumo.routes import plan_route
 from ctxdrive_sumo.runner import EpisodeConfig, run_routes
 from ctxdrive_sumo.scenario import load_scenario
+from ctxdrive_sumo.sensors.debug import step_text
 from ctxdrive_sumo.sim.events import ACTOR_PREFIX
 from ctxdrive_sumo.world.map import load_world
 from tests import nets
@@ -39,12 +40,13 @@ class Trace(Callback):
     and the light states."""
 
     def __init__(self):
-        self.rows = []
+        self.rows, self.overlay = [], []
 
     def on_step(self, step):
         s = step.snapshot
         actors = [(aid, b[0], b[1], b[8]) for aid, b in zip(s.actors.ids, s.actors.boxes) if aid.startswith(ACTOR_PREFIX)]
         self.rows.append((s.time_s, s.ego.x, s.ego.y, s.ego.speed_mps, step.event, actors, dict(s.tls_states)))
+        self.overlay.append(step_text(step, [])[1])  # the debug video's control line
 
 
 @pytest.fixture(scope="module")
@@ -109,6 +111,7 @@ def test_the_expert_avoids_the_event(places, kind):
     assert outcome["triggered"] and outcome["completed"] and outcome["note"] == ""
     assert record.status == "Completed" and record.events == (), record.events
     assert any(r[5] for r in trace.rows)  # its actor was there
+    assert sum(line.endswith(f"event: {kind}") for line in trace.overlay) == sum(r[4] == kind for r in trace.rows) > 0
 
 
 def test_red_light_runner_crosses_on_red_while_the_ego_has_green(places):

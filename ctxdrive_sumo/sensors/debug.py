@@ -79,12 +79,14 @@ def write_png(path: str | Path, image_rgb: np.ndarray) -> Path:
 
 
 def step_text(step: StepInfo, events_so_far: Sequence[str]) -> list[str]:
-    """The overlay lines of one tick: time, speed, command, control, completion, infractions."""
+    """The overlay lines of one tick: time, speed, command, control (and the hazard event running),
+    completion, infractions."""
     obs, ctl, snap = step.observation, step.control, step.snapshot
     command = getattr(obs, "command", None)
+    event = f"  event: {step.event}" if step.event else ""
     lines = [f"{step.route.route_id}  t={snap.time_s:7.2f}s  speed={3.6 * snap.ego.speed_mps:5.1f} km/h  "
              f"command={_COMMANDS.get(command, command)}  completion={step.route_completion_pct:5.1f}%",
-             f"steer={ctl.steer:+.2f} throttle={ctl.throttle:.2f} brake={ctl.brake:.2f}"]
+             f"steer={ctl.steer:+.2f} throttle={ctl.throttle:.2f} brake={ctl.brake:.2f}{event}"]
     lines.append("infractions: " + (", ".join(events_so_far[-4:]) if events_so_far else "none"))
     return lines
 
