@@ -4,7 +4,8 @@ sumo-gui).
 One session drives one route: it starts SUMO on the scenario's sumocfg with a
 seed, inserts the ego as a SUMO vehicle of a dedicated type (so background
 traffic sees and follows it), moves it every tick with ``moveToXY(keepRoute=2)``
-from the ego dynamics, and turns each tick into a frozen
+from the ego dynamics, with the lane of its own plan at that place as the lane hint (see
+:class:`PlanLanes`), and turns each tick into a frozen
 :class:`~ctxdrive_sumo.sim.snapshot.WorldSnapshot` from subscriptions (a context
 subscription around the ego for vehicles, the ego included, and persons; one per
 traffic light near it), never by polling actors one by one.
@@ -17,6 +18,7 @@ import shutil
 from dataclasses import dataclass
 from pathlib import Path
 
+import numpy as np
 import sumo
 
 from ctxdrive_sumo.control import Control
@@ -37,6 +39,11 @@ LIGHT_MARGIN_M = 30.0
 #: moveToXY looks for a lane within this distance of the ego (SUMO's default, 100 m, is slow
 #: on big nets); farther off the road the ego is placed off-network (lane ''), route kept.
 MATCH_THRESHOLD_M = 5.0
+#: the plan's lane is handed to moveToXY as the hint while the ego's front is within this
+#: distance of the plan; farther off SUMO maps it to the nearest lane unhinted.
+HINT_RADIUS_M = 3.0
+#: how many plan points (~1 m apart) behind / ahead of the last match the next one is looked for
+HINT_BACK, HINT_AHEAD = 5, 40
 
 _KIND_OF_VCLASS = {
     "pedestrian": ActorKind.PEDESTRIAN, "bicycle": ActorKind.BICYCLE, "moped": ActorKind.MOTORCYCLE,
@@ -138,8 +145,9 @@ class _InProcess:
             self.api.gui.trackVehicle("View #0", vid)
             self.api.gui.setZoom("View #0", 800)
 
-    def move(self, front_x: float, front_y: float, angle: float, match_threshold: float, speed: float) -> None:
-        self._move = (front_x, front_y, angle, match_threshold, speed)  # made by step, before SUMO's step
+    def move(self, front_x: float, front_y: float, angle: float, match_threshold: float, speed: float,
+             edge_hint: str = "", lane_hint: int = -1) -> None:
+        self._move = (front_x, front_y, angle, match_threshold, speed, edge_hint, lane_hint)  # made by step
 
     def set_lights(self, drop: list[str], add: list[str]) -> None:
         tl = self.api.trafficlight
@@ -151,8 +159,9 @@ class _InProcess:
     def step(self) -> None:
         move, self._move = self._move, None
         if move is not None:
-            x, y, angle, match_threshold, speed = move
-            self.api.vehicle.moveToXY(self._ego, "", -1, x, y, angle, keepRoute=2, matchThreshold=match_threshold)
+            x, y, angle, match_threshold, speed, edge_hint, lane_hint = move
+            self.api.vehicle.moveToXY(self._ego, edge_hint, lane_hint, x, y, angle, keepRoute=2,
+                                      matchThreshold=match_threshold)
             if self.gui:
                 self.api.vehicle.setSpeed(self._ego, max(0.0, speed))
         self.api.simulationStep()
@@ -201,6 +210,43 @@ class _InProcess:
             pass
 
 
+class PlanLanes:
+    """The lane of the ego's plan at the ego's front bumper: the hint for ``moveToXY``.
+
+    Unhinted, ``moveToXY(keepRoute=2)`` maps the ego to the nearest lane.  On CARLA's geometry the
+    internal lanes of a junction's connections lie on top of one another, and the nearest is often
+    another connection's (a turn where the ego goes straight, or a neighbour's), so the car behind
+    the ego, whose next lane is the ego's own connection, does not see the ego as its leader and
+    drives into it.  The plan's lane at the ego's position is the connection the ego takes.
+
+    The match is the nearest plan point in a window around the last one (the plan's points are
+    ~1 m apart, the ego moves < 2 m a tick), so a route that passes one place twice keeps its order;
+    the hint is the lane of the point after it once the front has passed it.
+    """
+
+    def __init__(self, plan: RoutePlan):
+        self._xy = np.ascontiguousarray(plan.xyz[:, :2], dtype=np.float64)
+        self._lanes = [tuple(lid.rsplit("_", 1)) for lid in plan.lane_ids]
+        self._i = 0
+
+    def hint(self, front_x: float, front_y: float) -> tuple[str, int]:
+        """(edge id, lane index) of the plan at (front_x, front_y) (world frame, m); ("", -1) when the
+        front is farther than :data:`HINT_RADIUS_M` from the plan there."""
+        lo = max(0, self._i - HINT_BACK)
+        d = self._xy[lo:self._i + HINT_AHEAD + 1]
+        d2 = (d[:, 0] - front_x) ** 2 + (d[:, 1] - front_y) ** 2
+        k = int(np.argmin(d2))
+        if d2[k] > HINT_RADIUS_M ** 2:
+            return "", -1
+        i = self._i = lo + k
+        xy = self._xy
+        if i + 1 < len(xy) and ((front_x - xy[i, 0]) * (xy[i + 1, 0] - xy[i, 0])
+                                + (front_y - xy[i, 1]) * (xy[i + 1, 1] - xy[i, 1])) > 0.0:
+            i += 1  # past point i: the lane ahead (at a lane's end, the next lane rather than a neighbour)
+        edge, index = self._lanes[i]
+        return edge, int(index)
+
+
 class SumoSession:
     """One SUMO simulation for one route.  Use as a context manager; ``close`` is idempotent.
 
@@ -213,6 +259,7 @@ class SumoSession:
         self.config = config
         self.ego_spec = ego_spec
         self._engine = None
+        self._plan_lanes: PlanLanes | None = None
         self._type_cache: dict[str, tuple[float, float, float, int]] = {}
 
     # -- life cycle ---------------------------------------------------------------------
@@ -253,12 +300,6 @@ class SumoSession:
             engine, self._engine = self._engine, None
             engine.close()
 
-    @property
-    def api(self):
-        """The running simulation's SUMO API (libsumo, or traci under ``--gui``), for the scripted
-        hazard events of :mod:`ctxdrive_sumo.sim.events`."""
-        return self._engine.api
-
     def run_bare(self, steps: int) -> None:
         """Step the scenario ``steps`` times with no ego and no subscriptions (the benchmark baseline)."""
         self._engine.run_bare(steps)
@@ -271,6 +312,7 @@ class SumoSession:
                             "passenger/sedan")
         engine.add_route(EGO_ROUTE, plan.edges)
         self._light_stops = engine.light_stops()
+        self._plan_lanes = PlanLanes(plan)
         x, y, _ = plan.xyz[0]
         self._clear_start(float(x), float(y))
         engine.add_ego(EGO_ID, EGO_ROUTE, EGO_TYPE, plan.lane_ids[0].rsplit("_", 1)[1])
@@ -289,7 +331,8 @@ class SumoSession:
     def apply_ego(self, state: EgoDynamicsState) -> None:
         """Move the SUMO ego to the dynamics pose (moveToXY takes the front bumper and a SUMO angle)."""
         fx, fy = centre_to_front(state.x, state.y, state.yaw, self.ego_spec.length_m)
-        self._engine.move(fx, fy, yaw_to_sumo_angle(state.yaw), MATCH_THRESHOLD_M, state.speed_mps)
+        edge, lane = self._plan_lanes.hint(fx, fy) if self._plan_lanes is not None else ("", -1)
+        self._engine.move(fx, fy, yaw_to_sumo_angle(state.yaw), MATCH_THRESHOLD_M, state.speed_mps, edge, lane)
         at = self._lights_at
         if at is None or (state.x - at[0]) ** 2 + (state.y - at[1]) ** 2 > LIGHT_MARGIN_M ** 2:
             self._choose_lights(state.x, state.y)
