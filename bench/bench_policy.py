@@ -2,8 +2,10 @@
 
     python bench/bench_policy.py [--data DATA_DIR] [--threads 1] [--repeats 3]
 
-1. Forward time (inference mode) at batch 1 and batch 64 for the ``tiny`` and ``paper`` configs
-   (cameras + BEV), median of ``--repeats`` after one warm-up, on CUDA when present, else the CPU.
+1. Forward time (inference mode) at batch 1 and batch 64 for the ``tiny`` config (ShuffleNet
+   V2 x0.5 backbones, and the ResNet-10 it replaced) and the ``paper`` config (cameras + BEV),
+   median of ``--repeats`` after one warm-up, on CUDA when present, else the CPU; then training
+   steps of the two tiny backbones alternated ``--rounds`` times (median ratio).
 2. With ``--data`` (a sumo-collect folder): training samples per second of the tiny config
    including rendering from the scene logs (the DataLoader of sumo-train, ``--train-batches``
    batches of 16), and rendering alone, for the ``tiny`` backbone (ShuffleNet V2 x0.5) and the
@@ -54,6 +56,37 @@ def forward_times(device, repeats: int) -> None:
                   f"({med / batch * 1e3:7.2f} ms/sample)")
 
 
+def train_step_ratio(device, rounds: int) -> None:
+    """Training steps (batch 16, fake inputs, no rendering) of the tiny network with its ShuffleNet
+    backbones and with ResNet-10, alternated ``rounds`` times: the median per-round ratio is robust
+    to the load of a shared machine drifting during the run."""
+    nets = {}
+    for backbone in ("resnet10", "shufflenet05"):
+        cfg, sensors, speed, target = fake_batch("tiny", 16, device, backbone)
+        model = ContextDriveNet(cfg).to(device)
+        nets[backbone] = (model, torch.optim.AdamW(model.parameters(), lr=1e-4), sensors, speed, target)
+
+    def step(backbone: str) -> float:
+        model, opt, sensors, speed, target = nets[backbone]
+        t0 = time.perf_counter()
+        loss = model(sensors, speed, target).abs().mean()
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+        return 16 / (time.perf_counter() - t0)
+
+    for backbone in nets:
+        step(backbone)  # warm-up
+    rates = {b: [] for b in nets}
+    for _ in range(rounds):
+        for backbone in nets:
+            rates[backbone].append(step(backbone))
+    ratios = [s / r for s, r in zip(rates["shufflenet05"], rates["resnet10"])]
+    print(f"tiny training step, batch 16, {rounds} alternated rounds: resnet10 "
+          f"{statistics.median(rates['resnet10']):.1f} samples/s, shufflenet05 "
+          f"{statistics.median(rates['shufflenet05']):.1f} samples/s; median ratio {statistics.median(ratios):.2f}x")
+
+
 def train_throughput(data: str, device, batches: int, backbone: str) -> None:
     from ctxdrive_policy.data import FrameDataset, model_inputs, open_logs
     cfg, sc = preset("tiny", backbone=backbone), preset_sensor_config("tiny")
@@ -91,6 +124,7 @@ def main() -> None:
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--train-batches", type=int, default=8)
     ap.add_argument("--skip-forward", action="store_true", help="only the training throughput")
+    ap.add_argument("--rounds", type=int, default=10, help="alternated training steps per backbone")
     a = ap.parse_args()
     if a.threads:
         torch.set_num_threads(a.threads)
@@ -100,6 +134,7 @@ def main() -> None:
           f"{torch.get_num_threads()} threads")
     if not a.skip_forward:
         forward_times(device, a.repeats)
+    train_step_ratio(device, a.rounds)
     if a.data:
         for backbone in ("resnet10", "shufflenet05", "resnet10", "shufflenet05"):  # twice: load drifts
             train_throughput(a.data, device, a.train_batches, backbone)
