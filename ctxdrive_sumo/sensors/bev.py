@@ -16,9 +16,9 @@ import math
 from dataclasses import dataclass, field
 
 import cv2
+import numba
 import numpy as np
 
-from ctxdrive_sumo.frames import box_corners
 from ctxdrive_sumo.sensors.classes import BevClass
 from ctxdrive_sumo.sensors.config import BevConfig
 from ctxdrive_sumo.sensors.polyfill import fill_convex_centres
@@ -27,6 +27,7 @@ from ctxdrive_sumo.sensors.static_raster import StaticRaster
 from ctxdrive_sumo.sim.snapshot import ActorKind, WorldSnapshot
 
 _CAR, _PEDESTRIAN = int(ActorKind.CAR), int(ActorKind.PEDESTRIAN)
+_CAR_CLASS, _PED_CLASS = int(BevClass.CAR), int(BevClass.PEDESTRIAN)  # plain ints for the compiled code
 
 # ---------------------------------------------------------------------------------- frames
 def ego_to_bev_px(points_ego, cfg: BevConfig) -> np.ndarray:
@@ -109,12 +110,50 @@ def draw_lights(image: np.ndarray, static: BevStatic, snapshot: WorldSnapshot, m
     fill_convex_centres(image, polys @ m[:2, :2].T + m[:2, 2], classes[lit])
 
 
+@numba.njit(cache=True, nogil=True)
+def actor_boxes(b: np.ndarray, cos_yaw: np.ndarray, sin_yaw: np.ndarray, ego_xyz: np.ndarray,
+                radius_m: float, max_dz_m: float, min_box_m: float):
+    """The BEV boxes of the actors in reach, vehicles first, then pedestrians (each in row order).
+
+    ``b``: (N, 10) rows of :attr:`Actors.boxes`; ``cos_yaw``, ``sin_yaw``: (N,) of their yaw.  An
+    actor is drawn when its centre lies within ``radius_m`` plus its half diagonal of the ego and
+    within ``max_dz_m`` of its elevation; boxes are at least ``min_box_m`` long and wide.  Returns
+    ((K, 4, 2) corners, world frame, counter-clockwise from the front left, with the arithmetic of
+    :func:`~ctxdrive_sumo.frames.box_corners` term for term; (K,) uint8 class)."""
+    n = len(b)
+    keep = np.zeros(n, np.bool_)
+    count = 0
+    for a in range(n):
+        reach = radius_m + 0.5 * math.hypot(b[a, 3], b[a, 4])
+        keep[a] = math.hypot(b[a, 0] - ego_xyz[0], b[a, 1] - ego_xyz[1]) <= reach and \
+            abs(b[a, 5] - ego_xyz[2]) <= max_dz_m
+        count += keep[a]
+    polys = np.empty((count, 4, 2))
+    values = np.empty(count, np.uint8)
+    local = np.empty((4, 2))
+    k = 0
+    for pedestrians in (False, True):
+        for a in range(n):
+            if not keep[a] or (b[a, 9] == _PEDESTRIAN) != pedestrians:
+                continue
+            hl, hw = 0.5 * max(b[a, 3], min_box_m), 0.5 * max(b[a, 4], min_box_m)
+            local[0, 0], local[0, 1], local[1, 0], local[1, 1] = hl, hw, -hl, hw
+            local[2, 0], local[2, 1], local[3, 0], local[3, 1] = -hl, -hw, hl, -hw
+            c, s = cos_yaw[a], sin_yaw[a]
+            for i in range(4):
+                polys[k, i, 0] = (local[i, 0] * c - local[i, 1] * s) + b[a, 0]
+                polys[k, i, 1] = (local[i, 0] * s + local[i, 1] * c) + b[a, 1]
+            values[k] = _PED_CLASS if pedestrians else _CAR_CLASS
+            k += 1
+    return polys, values
+
+
 def draw_actors(image: np.ndarray, snapshot: WorldSnapshot, m: np.ndarray, cfg: BevConfig) -> None:
     """Draw vehicles (CAR) then pedestrians (PEDESTRIAN) as oriented boxes onto ``image`` in place
     (``m``: the frame's :func:`bev_from_world_matrix`).
 
     Reads ``Actors.boxes`` in one array, like the cameras, so a frame never builds the
-    actors' per-column arrays."""
+    actors' per-column arrays; one compiled call picks and places the boxes."""
     actors, ego = snapshot.actors, snapshot.ego
     rows = actors.boxes
     if cfg.draw_ego:
@@ -124,17 +163,10 @@ def draw_actors(image: np.ndarray, snapshot: WorldSnapshot, m: np.ndarray, cfg: 
     if not rows:
         return
     b = np.array(rows, dtype=np.float64)  # (N, 10): x, y, yaw, length, width, z, height, radius, speed, kind
-    length, width = b[:, 3], b[:, 4]
-    reach = cfg.radius_m + 0.5 * np.hypot(length, width)
-    keep = (np.hypot(b[:, 0] - ego.x, b[:, 1] - ego.y) <= reach) & (np.abs(b[:, 5] - ego.z) <= cfg.max_dz_m)
-    if not keep.any():
-        return
-    peds = b[keep, 9] == _PEDESTRIAN
-    order = np.argsort(peds, kind="stable")  # vehicles first, pedestrians on top
-    corners = box_corners(b[keep, :2], b[keep, 2], np.maximum(length[keep], cfg.min_box_m),
-                          np.maximum(width[keep], cfg.min_box_m))[order]
-    values = np.where(peds[order], BevClass.PEDESTRIAN, BevClass.CAR).astype(np.uint8)
-    fill_convex_centres(image, corners @ m[:2, :2].T + m[:2, 2], values)
+    corners, values = actor_boxes(b, np.cos(b[:, 2]), np.sin(b[:, 2]), np.array((ego.x, ego.y, ego.z)),
+                                  cfg.radius_m, cfg.max_dz_m, cfg.min_box_m)
+    if len(values):
+        fill_convex_centres(image, corners @ m[:2, :2].T + m[:2, 2], values)
 
 
 def bev_ground(static: BevStatic, ego_xy, ego_yaw_rad: float, cfg: BevConfig) -> tuple[np.ndarray, np.ndarray]:
