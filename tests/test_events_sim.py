@@ -114,6 +114,16 @@ def test_the_expert_avoids_the_event(places, kind):
     assert sum(line.endswith(f"event: {kind}") for line in trace.overlay) == sum(r[4] == kind for r in trace.rows) > 0
 
 
+def test_the_expert_waits_for_a_fast_red_light_runner(places):
+    """A runner at 12 m/s is beyond the expert's 3 s forecast when the ego must start braking; the
+    expert knows event cars ignore the lights and yields to them at the junction."""
+    spec = EventSpec("e1", "SignalJunctionCrossingRoute", -40.0, -4.8, 0.0, 0.0, params=(("speed_mps", 12.0),))
+    record, trace, _ = drive(places["light"], ExpertAgent(), [spec])
+    assert record.status == "Completed" and record.events == ()
+    crossing = [r for r in trace.rows if r[5] and abs(r[5][0][2]) < 6.0]  # the runner on the ego's road
+    assert crossing and all(r[1] < -8.0 for r in crossing)  # the ego waits before the junction meanwhile
+
+
 def test_red_light_runner_crosses_on_red_while_the_ego_has_green(places):
     record, trace, plan = drive(places["light"], NeverBrakes(),
                                 [EventSpec("e1", "SignalJunctionCrossingRoute", -40.0, -4.8, 0.0, 0.0)])

@@ -36,6 +36,7 @@ from ctxdrive_sumo.control.lateral import PathTracker, PursuitConfig
 from ctxdrive_sumo.monitor.geometry import Polyline
 from ctxdrive_sumo.routes.plan import RoadOption
 from ctxdrive_sumo.sim.dynamics import EgoVehicleSpec
+from ctxdrive_sumo.sim.events import ACTOR_PREFIX as EVENT_ACTOR_PREFIX
 from ctxdrive_sumo.sim.snapshot import ActorKind, WorldSnapshot
 
 _RED = frozenset("rRu")
@@ -287,10 +288,13 @@ class ExpertAgent(Agent):
         if k == len(self._entries) or key in self._given_up or self._entries[k][0] - s_front > 50.0:
             return math.inf, None
         s_line, link = self._entries[k]
-        foes = [(f, y) for f, y in self._foes[k] if self._ego_yields(snap, link, f, y)]
+        actors = snap.actors
+        # privileged: the cars of hazard events ignore lights and right of way, so they are yielded to always
+        rogue = {i for i, aid in enumerate(actors.ids) if aid.startswith(EVENT_ACTOR_PREFIX)}
+        foes = [(f, yes) for f, yes in ((f, self._ego_yields(snap, link, f, y)) for f, y in self._foes[k])
+                if yes or rogue]
         if not foes:
             return math.inf, None
-        actors = snap.actors
         lanes = {}
         for i, lane in enumerate(actors.lane_ids):
             lanes.setdefault(lane, []).append(i)
@@ -298,13 +302,14 @@ class ExpertAgent(Agent):
         a = cfg.accel_mps2
         t_clear = (-v + math.sqrt(v * v + 2 * a * dist)) / a  # accelerating through from the current speed
         world = self._route.world
-        for foe, _ in foes:
+        for foe, yes in foes:
             for i in (i for via in foe.via_lanes for i in lanes.get(via, ())):
-                return self._stop_speed(s_line - cfg.stop_margin_m - s_front), key  # a foe is inside
+                if yes or i in rogue:
+                    return self._stop_speed(s_line - cfg.stop_margin_m - s_front), key  # a foe is inside
             length = world.lanes[foe.from_lane].length_m
             for i in lanes.get(foe.from_lane, ()):
-                if actors.boxes[i][9] == _PEDESTRIAN:  # a pedestrian on a shared lane is no junction foe
-                    continue
+                if actors.boxes[i][9] == _PEDESTRIAN or not (yes or i in rogue):  # a pedestrian on a shared
+                    continue  # lane is no junction foe
                 dist, speed = length - actors.lane_positions[i], actors.boxes[i][8]
                 if speed < 0.5 and dist > 3.0:
                     continue  # waiting at its line (light, sign, or for us)

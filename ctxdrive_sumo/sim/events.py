@@ -327,8 +327,8 @@ def _junction_start(d: EventDirector, st: EventState, tick: int, ego) -> None:
     aid = d.actor_id(st, "crossing")
     s_conflict, foe_via_m = _conflict(d, link, foe)
     speed = ev.spec.param("speed_mps", 8.0)
-    # where the car would meet the ego at ``speed`` (the ego's centre at its present speed)
-    approach = speed * max(0.0, s_conflict - ego[0]) / max(ego[2], 2.0) - foe_via_m
+    # where the car would meet the ego at ``speed`` (the ego's centre, at no less than ``speed``)
+    approach = speed * max(0.0, s_conflict - ego[0]) / max(ego[2], speed) - foe_via_m
     pos = max(1.0, from_lane.length_m - min(ev.spec.param("approach_max_m", 60.0), max(15.0, approach)))
     d.add_vehicle(aid, [from_lane.edge_id, world.lanes[foe.to_lane].edge_id], "DEFAULT_VEHTYPE",
                   from_lane.index, pos, speed)
