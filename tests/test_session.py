@@ -123,3 +123,17 @@ def test_snapshot_of_an_ego_off_the_network(follow_scenario):
     assert off_road.ego.lane_id == "" and off_road.ego.xy == pytest.approx([100.0, -30.0])
     assert isinstance(off_road.ego.z, float) and isinstance(off_road.ego.lane_pos, float)
     assert off_road.actors.ids == ("walker",)  # 34 m away; the follower is still far behind
+
+
+def test_sumo_never_teleports_the_ego_standing_longer_than_the_teleport_time(lane_net, tmp_path):
+    """The scenario teleports a vehicle that stands 2 s at the front of its lane; the ego stands
+    10 s there (it is moved by the evaluator, and a teleport would take it off its route)."""
+    cfg = nets.write_scenario(tmp_path, "stand", lane_net, {"0": [(60, -1.6, 0), (480, -1.6, 0)]})
+    cfg.write_text(cfg.read_text().replace("</configuration>", "  <processing>\n    <time-to-teleport value=\"2\"/>\n"
+                                                             "  </processing>\n</configuration>"))
+    with ego_on_route(load_scenario(cfg)) as (session, ego):
+        for tick in range(int(10 / 0.05)):
+            session.apply_ego(ego)
+            session.step()
+        snap = session.snapshot(tick, ego, Control())  # raises once the ego has left the simulation
+    assert snap.ego.lane_id == "WE_1" and snap.ego.xy == pytest.approx([ego.x, ego.y])

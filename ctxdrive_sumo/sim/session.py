@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import math
 import shutil
+import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -39,6 +40,8 @@ LIGHT_MARGIN_M = 30.0
 #: moveToXY looks for a lane within this distance of the ego (SUMO's default, 100 m, is slow
 #: on big nets); farther off the road the ego is placed off-network (lane ''), route kept.
 MATCH_THRESHOLD_M = 5.0
+#: a car behind the ego's start that needs more than its gap to stop at this deceleration is removed
+CLEAR_DECEL_MPS2 = 4.5
 #: the plan's lane is handed to moveToXY as the hint while the ego's front is within this
 #: distance of the plan; farther off SUMO maps it to the nearest lane unhinted.
 HINT_RADIUS_M = 3.0
@@ -62,7 +65,8 @@ class SessionConfig:
         context_radius_m: actors within this distance of the ego are in the snapshot.
         light_radius_m: traffic lights with a stop line within this distance of the ego are in the
             snapshot (a few more may be); at least the cameras' far plane (100 m), which lights lamps.
-        clear_start_m: background vehicles closer than this to the ego's start are removed.
+        clear_start_m: background vehicles whose boxes come closer than this to the ego's start box
+            are removed (see :meth:`SumoSession.spawn_ego`).
     """
 
     seed: int = 0
@@ -97,18 +101,6 @@ class _InProcess:
     def start(self, cmd: list[str]) -> None:
         self.api.start(cmd)
 
-    def add_ego_type(self, type_id: str, length: float, width: float, height: float,
-                     color: tuple[int, int, int, int], shape: str) -> None:
-        vt = self.api.vehicletype
-        if type_id not in vt.getIDList():
-            vt.copy("DEFAULT_VEHTYPE", type_id)
-            vt.setVehicleClass(type_id, "passenger")
-            vt.setLength(type_id, length)
-            vt.setWidth(type_id, width)
-            vt.setHeight(type_id, height)
-            vt.setColor(type_id, color)
-            vt.setShapeClass(type_id, shape)
-
     def add_route(self, route_id: str, edges) -> None:
         self.api.route.add(route_id, list(edges))
 
@@ -117,9 +109,16 @@ class _InProcess:
         return [(tls, [tuple(lane.getShape(ln)[-1][:2]) for ln in sorted(set(tl.getControlledLanes(tls)))])
                 for tls in tl.getIDList()]
 
-    def vehicle_positions(self) -> list[tuple[str, float, float]]:
+    def vehicle_states(self) -> list[tuple[str, float, float, float, float, str, float]]:
+        """Every vehicle's (id, front x, front y, SUMO angle, length, lane id, speed)."""
         v = self.api.vehicle
-        return [(vid, *v.getPosition(vid)) for vid in v.getIDList()]
+        return [(vid, *v.getPosition(vid), v.getAngle(vid), v.getLength(vid), v.getLaneID(vid), v.getSpeed(vid))
+                for vid in v.getIDList()]
+
+    def pending_departures(self) -> list[tuple[str, str]]:
+        """(id, first edge of its route) of each vehicle waiting to be inserted."""
+        v = self.api.vehicle
+        return [(vid, v.getRoute(vid)[0]) for vid in self.api.simulation.getPendingVehicles()]
 
     def remove_vehicles(self, vids) -> None:
         for vid in vids:
@@ -283,22 +282,40 @@ class SumoSession:
             if not shutil.which(str(binary)):
                 raise SimulationError(f"sumo-gui not found at {binary}")
         engine = _InProcess(gui)
-        try:
-            engine.start(cmd)
-        except BaseException as exc:
-            engine.close()
-            if not isinstance(exc, Exception):  # KeyboardInterrupt
-                raise
-            raise SimulationError(f"SUMO failed to start on {self.scenario.cfg_path}: {exc}") from None
+        with tempfile.TemporaryDirectory(prefix="ctxdrive-ego-") as tmp:  # read by SUMO as it starts
+            ego_type = Path(tmp) / "ego.type.xml"
+            ego_type.write_text(self._ego_type_xml(), encoding="utf-8")
+            additional = ",".join(str(p) for p in (*self.scenario.additional_files, ego_type))
+            try:
+                engine.start([*cmd, "--additional-files", additional])
+            except BaseException as exc:
+                engine.close()
+                if not isinstance(exc, Exception):  # KeyboardInterrupt
+                    raise
+                raise SimulationError(f"SUMO failed to start on {self.scenario.cfg_path}: {exc}") from None
         self._engine = engine
         self._lights: set[str] = set()  # subscribed traffic lights
         self._lights_at: tuple[float, float] | None = None  # the ego position they were chosen for
         self._light_stops: list[tuple[str, list[tuple[float, float]]]] = []  # per light, its stop lines
 
+    def _ego_type_xml(self) -> str:
+        """The ego's vehicle type.  ``timeToTeleport="-1"``: SUMO never teleports the ego (it would
+        take it off its route), whatever the scenario's ``time-to-teleport`` does to the traffic."""
+        spec = self.ego_spec
+        return (f'<additional>\n    <vType id="{EGO_TYPE}" vClass="passenger" length="{spec.length_m!r}" '
+                f'width="{spec.width_m!r}" height="{spec.height_m!r}" color="230,30,30" '
+                f'guiShape="passenger/sedan" timeToTeleport="-1"/>\n</additional>\n')
+
     def close(self) -> None:
         if self._engine is not None:
             engine, self._engine = self._engine, None
             engine.close()
+
+    @property
+    def api(self):
+        """The running simulation's SUMO API (libsumo, or traci under ``--gui``), for the scripted
+        hazard events of :mod:`ctxdrive_sumo.sim.events`."""
+        return self._engine.api
 
     def run_bare(self, steps: int) -> None:
         """Step the scenario ``steps`` times with no ego and no subscriptions (the benchmark baseline)."""
@@ -307,14 +324,12 @@ class SumoSession:
     # -- the ego ------------------------------------------------------------------------
     def spawn_ego(self, plan: RoutePlan) -> EgoDynamicsState:
         """Insert the ego at the plan's first point, heading along the lane, at rest."""
-        engine, spec = self._engine, self.ego_spec
-        engine.add_ego_type(EGO_TYPE, spec.length_m, spec.width_m, spec.height_m, (230, 30, 30, 255),
-                            "passenger/sedan")
+        engine = self._engine
         engine.add_route(EGO_ROUTE, plan.edges)
         self._light_stops = engine.light_stops()
         self._plan_lanes = PlanLanes(plan)
         x, y, _ = plan.xyz[0]
-        self._clear_start(float(x), float(y))
+        self._clear_start(float(x), float(y), float(plan.yaw[0]), plan.lane_ids[0].rsplit("_", 1)[0])
         engine.add_ego(EGO_ID, EGO_ROUTE, EGO_TYPE, plan.lane_ids[0].rsplit("_", 1)[1])
         state = EgoDynamicsState(x=float(x), y=float(y), yaw=float(plan.yaw[0]))
         self.apply_ego(state)
@@ -322,11 +337,26 @@ class SumoSession:
         engine.subscribe_context(self.config.context_radius_m)
         return state
 
-    def _clear_start(self, x: float, y: float) -> None:
-        """Remove background vehicles that would overlap the ego's start box."""
-        r = self.config.clear_start_m + self.ego_spec.length_m
-        self._engine.remove_vehicles([vid for vid, px, py in self._engine.vehicle_positions()
-                                      if math.hypot(px - x, py - y) < r])
+    def _clear_start(self, x: float, y: float, yaw: float, edge: str) -> None:
+        """Remove the background vehicles that would touch the ego at its start (centre x, y, heading
+        yaw; world frame) before it drives: those whose box comes within ``clear_start_m`` of the
+        ego's (ahead, behind, on any lane, measured between centres along the boxes' lengths); those
+        behind it on its start edge that could not stop in front of it (braking at
+        :data:`CLEAR_DECEL_MPS2`); and those waiting to depart on that edge, which SUMO would insert
+        in the ego's own step without seeing the ego yet (randomly placed, at full speed)."""
+        half, margin = self.ego_spec.length_m / 2.0, self.config.clear_start_m
+        c, s = math.cos(yaw), math.sin(yaw)
+        gone = []
+        for vid, fx, fy, angle, length, lane, speed in self._engine.vehicle_states():
+            other = sumo_angle_to_yaw(angle)
+            dx = fx - 0.5 * length * math.cos(other) - x  # its centre, from the ego's
+            dy = fy - 0.5 * length * math.sin(other) - y
+            gap = math.hypot(dx, dy) - half - 0.5 * length
+            behind = lane.rsplit("_", 1)[0] == edge and dx * c + dy * s < 0.0
+            if gap < margin or (behind and gap < margin + speed * speed / (2.0 * CLEAR_DECEL_MPS2)):
+                gone.append(vid)
+        gone += [vid for vid, first in self._engine.pending_departures() if first == edge]
+        self._engine.remove_vehicles(gone)
 
     def apply_ego(self, state: EgoDynamicsState) -> None:
         """Move the SUMO ego to the dynamics pose (moveToXY takes the front bumper and a SUMO angle)."""
