@@ -82,9 +82,9 @@ LEADERBOARD_VEHICLES = {"Town01": 120, "Town02": 100, "Town03": 120, "Town04": 2
                         "Town06": 150, "Town07": 110, "Town08": 180, "Town09": 300, "Town10HD": 120}
 DEFAULT_VEHICLES = 120
 #: SUMO's gridlock rules for imported towns.  A vehicle standing this long at the front of a lane
-#: is moved on along its route; it must exceed the blocked criterion's 180 s, since SUMO would
-#: teleport the ego too (out of its route) ...
-IMPORT_TIME_TO_TELEPORT_S = 200
+#: is moved on along its route, so no jam holds a lane for long (the ego's vehicle type is never
+#: teleported: sim/session.py) ...
+IMPORT_TIME_TO_TELEPORT_S = 60
 #: ... and a vehicle that has stood this long behind one blocking a junction drives on.
 IMPORT_IGNORE_JUNCTION_BLOCKER_S = 20
 
@@ -137,7 +137,7 @@ def import_map(xodr: Path, out_dir: Path, name: str | None = None, vehicles: int
     The traffic is the Leaderboard's: a constant population (``vehicles``, default the
     Leaderboard's count for the town) present from t = 0 on routes that keep them driving for
     an hour, pedestrians where the map has sidewalks, and SUMO's gridlock rules (a vehicle
-    behind a junction blocker drives on after 20 s; one standing 200 s is teleported).
+    behind a junction blocker drives on after 20 s; one standing 60 s is teleported).
     Everything is built in a temporary folder inside ``out_dir`` and moved into place only
     when complete; on failure nothing is left behind.  The sumocfg has no ego routes yet:
     import a Leaderboard route file with :func:`import_routes` into ``<name>.routes.xml``.

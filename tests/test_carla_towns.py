@@ -114,6 +114,37 @@ def test_imported_traffic_keeps_its_population_and_never_freezes(imported, town)
     target = LEADERBOARD_VEHICLES[town]
     assert len(counts) == 20
     assert all(abs(c - target) <= 0.1 * target for c in counts), counts
-    # a jam ends within SUMO's teleport time (200 s: above the 180 s blocked criterion, since SUMO
-    # would teleport the ego as well); the issue's 120 s is not reached on CARLA's Town04
-    assert worst_still_s <= IMPORT_TIME_TO_TELEPORT_S + 10.0
+    # no lane holds a standstill queue for more than 120 s (SUMO teleports a vehicle that has stood
+    # IMPORT_TIME_TO_TELEPORT_S at the front of its lane, never the ego)
+    assert IMPORT_TIME_TO_TELEPORT_S < 120.0 and worst_still_s <= 120.0, worst_still_s
+
+
+def test_no_background_vehicle_touches_the_ego_at_its_start(imported):
+    """The ego's start area is cleared of the vehicles around it and of those SUMO would insert in
+    the ego's own step (imported Town01 had one inserted into the ego at t = 0, and one behind it
+    at full speed, on one of these routes)."""
+    from ctxdrive_sumo.agents.expert import ExpertAgent
+    from ctxdrive_sumo.carla_import import import_routes
+    from ctxdrive_sumo.hooks import RouteStart, RunInfo
+    from ctxdrive_sumo.monitor import Monitor, protocol_config
+    from ctxdrive_sumo.monitor.events import EventType
+    from ctxdrive_sumo.routes import plan_route
+    from ctxdrive_sumo.runner import EpisodeConfig, run_episode
+    from ctxdrive_sumo.scenario import load_scenario
+
+    rc, folder = imported["Town01"]
+    assert rc == 0
+    net = folder / "Town01.net.xml"
+    world = load_world(net)
+    write_carla_routes(folder / "starts.xml", world, dense_routes(world, "Town01", 5, 1000.0, seed=7))
+    import_routes(folder / "starts.xml", net, folder / "starts.routes.xml")
+    scenario = load_scenario(folder / "Town01.sumocfg", folder / "starts.routes.xml")
+    for spec in scenario.read_routes():
+        plan = plan_route(world, spec)
+        monitor = Monitor(world, plan, protocol_config("leaderboard-1.0"), scenario.step_length_s)
+        run = RunInfo(scenario.name, scenario.cfg_path, folder, "expert", 0, "leaderboard-1.0", (spec.route_id,), 1)
+        route = RouteStart(run, spec.route_id, 0, 0, plan, world, monitor.timeout_s)
+        outcome = run_episode(scenario, world, route, ExpertAgent(), monitor, None, (), EpisodeConfig(max_ticks=60),
+                              scenario.seed)
+        hits = [e for e in outcome.record.events if e.type == EventType.COLLISION_VEHICLE]
+        assert not hits, (spec.route_id, [(e.sim_time_s, e.other_actor_id) for e in hits])
