@@ -44,7 +44,8 @@ class Trace(Callback):
 
     def on_step(self, step):
         s = step.snapshot
-        actors = [(aid, b[0], b[1], b[8]) for aid, b in zip(s.actors.ids, s.actors.boxes) if aid.startswith(ACTOR_PREFIX)]
+        actors = [(aid, b[0], b[1], b[8]) for aid, b in zip(s.actors.ids, s.actors.boxes)
+                  if aid.startswith(ACTOR_PREFIX)]
         self.rows.append((s.time_s, s.ego.x, s.ego.y, s.ego.speed_mps, step.event, actors, dict(s.tls_states)))
         self.overlay.append(step_text(step, [])[1])  # the debug video's control line
 

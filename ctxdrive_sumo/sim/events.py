@@ -336,7 +336,11 @@ def _junction_start(d: EventDirector, st: EventState, tick: int, ego) -> None:
     api.vehicle.setLaneChangeMode(aid, 0)
     api.vehicle.setSpeedFactor(aid, 2.0)  # it may go above the limit to meet the ego
     st.actors.append(aid)
-    st.data.update(aid=aid, s_conflict=s_conflict, foe_via_m=foe_via_m, entered=-1)
+    i = int(d.route.plan.link_start_index[ev.link_index])
+    while i < len(d.route.s) - 1 and world.lanes[d.route.plan.lane_ids[i]].is_internal:
+        i += 1
+    st.data.update(aid=aid, s_conflict=s_conflict, foe_via_m=foe_via_m, entered=-1, through=False,
+                   s_exit=float(d.route.s[i]))
     if link.tls_id:
         junction = world.junctions[link.junction_id]
         state = list(api.trafficlight.getRedYellowGreenState(link.tls_id))
@@ -368,8 +372,17 @@ def _plan_s_near(plan, point) -> float:
 
 
 def _junction_update(d: EventDirector, st: EventState, tick: int, ego) -> bool:
-    """Match the crossing car's arrival to the ego's until it enters the junction; done once it
-    is through (or gone)."""
+    """Drive the crossing car (see :func:`_crossing_car`); done once it is through (or gone) and the
+    ego's rear has left the junction, so a forced light holds while the ego is inside."""
+    data = st.data
+    if not data["through"]:
+        data["through"] = _crossing_car(d, st, tick, ego)
+    return data["through"] and 2.0 * ego[0] - ego[1] > data["s_exit"]
+
+
+def _crossing_car(d: EventDirector, st: EventState, tick: int, ego) -> bool:
+    """Match the crossing car's arrival to the ego's until it enters the junction; True once it is
+    15 m into its exit lane (handed back to SUMO and its rules) or gone."""
     api, data = d.api, st.data
     aid = data["aid"]
     if aid not in api.vehicle.getIDList():
@@ -388,6 +401,8 @@ def _junction_update(d: EventDirector, st: EventState, tick: int, ego) -> bool:
         data["entered"] = tick
     if lane_id == foe.to_lane and api.vehicle.getLanePosition(aid) > 15.0:
         api.vehicle.setSpeed(aid, -1.0)
+        api.vehicle.setSpeedMode(aid, 31)  # SUMO's default
+        api.vehicle.setSpeedFactor(aid, 1.0)
         return True
     return False
 
