@@ -2,6 +2,11 @@
 
     python bench/bench_collect.py                                    # town01_train_short route 0
     python bench/bench_collect.py scenarios/town05_short.sumocfg --route-id 1 --repeats 3
+    python bench/bench_collect.py --data DATA_DIR --samples 150    # the loader alone, on collected data
+
+The loader alone on a data folder also compares two versions of the code side by side:
+alternate ``PYTHONPATH=OLD_CHECKOUT python bench/bench_collect.py --data DATA_DIR --seed R`` with
+the same command on the working tree, for a few seeds R.
 
 Drives the same route (same seed, so the same traffic) as (a) ``sumo-eval`` runs the
 expert (monitor, reports), (b) ``sumo-collect`` with scene logs, (c) ``sumo-collect
@@ -123,7 +128,13 @@ def main(argv=None) -> None:
     p.add_argument("--route-id", default="0")
     p.add_argument("--repeats", type=int, default=2)
     p.add_argument("--samples", type=int, default=300, help="loader samples per measurement")
+    p.add_argument("--data", type=Path, help="only the loader, on this sumo-collect folder (nothing driven)")
+    p.add_argument("--seed", type=int, default=0, help="which random frames the loader samples")
     a = p.parse_args(argv)
+    if a.data is not None:
+        for label, rate in loader_rates(a.data, a.samples, a.seed).items():
+            print(f"loader, one core, {label:<38} {rate:8.1f} /s")
+        return
     rows = {"a sumo-eval": [], "b sumo-collect": [], "c sumo-collect --render": []}
     with tempfile.TemporaryDirectory(prefix="bench_collect_") as tmp:
         tmp = Path(tmp)
