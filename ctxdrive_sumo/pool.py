@@ -116,13 +116,18 @@ class _Pool:
         self.slots.append(_Slot(process, parent))
 
     def hand_out(self, slot: _Slot) -> None:
-        if self.jobs:
-            slot.job = self.jobs.popleft()
-            self.attempts[slot.job] = self.attempts.get(slot.job, 0) + 1
-            slot.conn.send(slot.job)
-        else:
+        """The next job to ``slot``, or ``None`` (stop); a process already gone keeps nothing."""
+        job = self.jobs.popleft() if self.jobs else None
+        try:
+            slot.conn.send(job)
+        except OSError:  # it died after its last message: the job waits for another process
+            if job is not None:
+                self.jobs.appendleft(job)
             slot.stopped = True
-            slot.conn.send(None)
+            return
+        slot.job, slot.stopped = job, job is None
+        if job is not None:
+            self.attempts[job] = self.attempts.get(job, 0) + 1
 
     def receive(self, slot: _Slot) -> None:
         try:
@@ -152,17 +157,18 @@ class _Pool:
         slot.process.join()
         self.slots.remove(slot)
         slot.conn.close()
-        if slot.stopped and slot.job is None:
-            return  # a process that was told to stop
-        code = slot.process.exitcode
-        if slot.job is None:
-            raise JobProcessDied(f"a job process died while setting up (exit code {code})")
-        why = f"its job process died (exit code {code}) on {self.attempts[slot.job]} attempt(s)"
-        if self.attempts[slot.job] < ATTEMPTS:
-            self.jobs.appendleft(slot.job)
-        else:
-            self.on_crash(slot.job, why)
-        if self.jobs and len(self.slots) < self.workers:
+        if not (slot.stopped and slot.job is None):  # not a process that was told to stop
+            code = slot.process.exitcode
+            if slot.job is None:
+                raise JobProcessDied(f"a job process died while setting up (exit code {code})")
+            why = f"its job process died (exit code {code}) on {self.attempts[slot.job]} attempt(s)"
+            if self.attempts[slot.job] < ATTEMPTS:
+                self.jobs.appendleft(slot.job)
+            else:
+                self.on_crash(slot.job, why)
+        # a job put back may find every other process told to stop: a fresh one takes it
+        active = sum(not s.stopped for s in self.slots)
+        for _ in range(min(len(self.jobs), self.workers - active)):
             self.start()
 
     def loop(self) -> None:
