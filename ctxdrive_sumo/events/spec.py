@@ -170,16 +170,22 @@ def crossing_foe(world: WorldMap, link: Link, signalised: bool) -> Link | None:
     """A link of the same junction that crosses ``link`` from another road (the red-light runner's
     or the priority violator's path), preferring a straight one; None when there is none.  For
     ``signalised`` the junction must be a traffic light's, else it must have none."""
+    foes = crossing_foes(world, link, signalised)
+    return foes[0] if foes else None
+
+
+def crossing_foes(world: WorldMap, link: Link, signalised: bool) -> list[Link]:
+    """Every link :func:`crossing_foe` may pick, in its order of preference."""
     junction = world.junctions.get(link.junction_id)
     if junction is None or link.junction_index < 0 or bool(link.tls_id) != signalised:
-        return None
+        return []
     from_edge = world.lanes[link.from_lane].edge_id
     foes = [other for other in world.links
             if other.junction_id == link.junction_id and world.lanes[other.from_lane].edge_id != from_edge
             and other.via_lanes and junction.conflicts(link.junction_index, other.junction_index)
             and world.lanes[other.from_lane].drivable and world.lanes[other.to_lane].drivable]
     foes.sort(key=lambda f: (f.direction != "s", f.junction_index))
-    return foes[0] if foes else None
+    return foes
 
 
 def attach_events(plan: RoutePlan, world: WorldMap, events) -> tuple[RouteEvent, ...]:

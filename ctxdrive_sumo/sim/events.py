@@ -39,7 +39,9 @@ ACTOR_PREFIX = "ctxdrive_event."
 TRIGGER_DISTANCE_M = 1.5
 PREPARE_BEFORE_M = 45.0
 EVENT_TIMEOUT_S = 40.0  # an event not completed this long after its start is completed anyway
-_RUN_RED_SPEED_MODE = 39  # safe speed, accel and decel limits kept; red lights and right of way ignored
+#: SUMO speed mode of a crossing car: its acceleration and deceleration limits kept; red lights, right
+#: of way and safe gaps ignored (it is placed on a free approach lane, see _free_foe)
+_RUN_RED_SPEED_MODE = 38
 
 
 @dataclass
@@ -322,7 +324,8 @@ def _junction_start(d: EventDirector, st: EventState, tick: int, ego) -> None:
     lights and right of way; at a traffic light the ego's link turns green and every link that
     conflicts with it red."""
     ev, world, api = st.event, d.world, d.api
-    link, foe = d.route.plan.links[ev.link_index], ev.foe
+    link = d.route.plan.links[ev.link_index]
+    foe = _free_foe(d, link, ev.foe)
     from_lane = world.lanes[foe.from_lane]
     aid = d.actor_id(st, "crossing")
     s_conflict, foe_via_m = _conflict(d, link, foe)
@@ -339,7 +342,7 @@ def _junction_start(d: EventDirector, st: EventState, tick: int, ego) -> None:
     i = int(d.route.plan.link_start_index[ev.link_index])
     while i < len(d.route.s) - 1 and world.lanes[d.route.plan.lane_ids[i]].is_internal:
         i += 1
-    st.data.update(aid=aid, s_conflict=s_conflict, foe_via_m=foe_via_m, entered=-1, through=False,
+    st.data.update(aid=aid, foe=foe, s_conflict=s_conflict, foe_via_m=foe_via_m, entered=-1, through=False,
                    s_exit=float(d.route.s[i]))
     if link.tls_id:
         junction = world.junctions[link.junction_id]
@@ -350,6 +353,16 @@ def _junction_start(d: EventDirector, st: EventState, tick: int, ego) -> None:
         state[link.tls_index] = "G"
         st.data["tls"] = (link.tls_id, api.trafficlight.getProgram(link.tls_id))
         api.trafficlight.setRedYellowGreenState(link.tls_id, "".join(state))
+
+
+def _free_foe(d: EventDirector, link, preferred):
+    """The crossing link whose approach lane holds no vehicle (a car queued there would hold the
+    runner back), in the order of ``events.spec.crossing_foes``; ``preferred`` when all are busy."""
+    from ctxdrive_sumo.events.spec import crossing_foes
+    for foe in crossing_foes(d.world, link, bool(link.tls_id)):
+        if not d.api.lane.getLastStepVehicleIDs(foe.from_lane):
+            return foe
+    return preferred
 
 
 def _conflict(d: EventDirector, link, foe) -> tuple[float, float]:
@@ -392,7 +405,7 @@ def _crossing_car(d: EventDirector, st: EventState, tick: int, ego) -> bool:
             st.note = "the crossing vehicle was not inserted"
         return True
     lane_id = api.vehicle.getLaneID(aid)
-    foe = st.event.foe
+    foe = data["foe"]
     if lane_id == foe.from_lane and data["entered"] < 0:
         dist = d.world.lanes[foe.from_lane].length_m - api.vehicle.getLanePosition(aid) + data["foe_via_m"]
         v = dist / max(max(0.0, data["s_conflict"] - ego[0]) / max(ego[2], 0.5), 0.1)  # the ego's centre
