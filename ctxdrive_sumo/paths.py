@@ -103,9 +103,23 @@ _NO_ROOM = {errno.ENOSPC: "no space left on the device", errno.EDQUOT: "disk quo
             errno.EFBIG: "file too large (over the file-size limit of the process or the file system)"}
 
 
+def _umask() -> int:
+    """The process's umask, read without changing it (Linux's /proc; else set and restore)."""
+    try:
+        for line in Path("/proc/self/status").read_text().splitlines():
+            if line.startswith("Umask:"):
+                return int(line.split()[1], 8)
+    except OSError:
+        pass
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
 def atomic_write(path: Path, write: Callable[[BinaryIO], object]) -> Path:
     """Call ``write(file)`` on a temp file in ``path``'s folder, fsync it and ``os.replace`` it onto
-    ``path``: a kill leaves the old file or the new one, never half a file.  Returns ``path``.
+    ``path``: a kill leaves the old file or the new one, never half a file.  The file gets the
+    usual permissions (0666 less the umask), as ``open`` would make it.  Returns ``path``.
 
     A full disk, an exhausted quota or a file-size limit (ENOSPC, EDQUOT, EFBIG) raises
     :class:`UserError` ``"{path}: cannot write the file: {reason}"``; the temp file is removed
@@ -114,6 +128,7 @@ def atomic_write(path: Path, write: Callable[[BinaryIO], object]) -> Path:
     try:
         fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
         try:
+            os.fchmod(fd, 0o666 & ~_umask())  # mkstemp's 0600 would hide shared reports and datasets
             with os.fdopen(fd, "wb") as f:
                 write(f)
                 f.flush()

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import pytest
@@ -167,3 +168,18 @@ def test_eval_bad_input_after_the_out_check_leaves_no_folder(cfg, tmp_path, caps
     out = tmp_path / "new" / "run"
     assert "agent file not found" in run([cfg, "--agent", tmp_path / "x.py:A", "--out", out], capsys)
     assert not (tmp_path / "new").exists()
+
+
+@pytest.mark.parametrize("umask", [0o022, 0o027])
+def test_atomic_write_gives_the_permissions_open_would(tmp_path, umask):
+    from ctxdrive_sumo.paths import atomic_write_text
+
+    old = os.umask(umask)
+    try:
+        atomic_write_text(tmp_path / "routes.csv", "a\n")
+        with open(tmp_path / "plain.csv", "w") as f:
+            f.write("a\n")
+    finally:
+        os.umask(old)
+    assert (tmp_path / "routes.csv").stat().st_mode & 0o777 == 0o666 & ~umask
+    assert (tmp_path / "routes.csv").stat().st_mode == (tmp_path / "plain.csv").stat().st_mode
