@@ -32,29 +32,6 @@ def test_renders_exactly_the_requested_sensors(world, tmp_path):
     assert abs(road[0] - road[2]) < 25 and road.mean() < 120  # grey asphalt under the camera
 
 
-def test_prepared_pose_layers_give_the_same_images_and_a_wrong_guess_is_not_used(world, tmp_path):
-    e = ego(100.0, -4.8)
-    snap = snapshot(e, [actor("c", ActorKind.CAR, 110.0, -4.8)], tls_states={"C": "r" * 14})
-    names = ["bev", "rgb_left", "rgb_front", "rgb_right", "semantic_front", "depth_front"]
-    suite = SensorSuite(world, names, SensorConfig(cache_dir=tmp_path))
-    plain = suite.render(snap)
-    suite.prepare(e.x, e.y, e.yaw, e.z)  # the pose the snapshot will have: its layers are used
-    _, bev, cams = suite._prepared
-    hit = suite.render(snap)
-    assert hit["bev"] is bev[1] and hit["rgb_front"] is cams["front"][1]["rgb"]  # drawn on, not made again
-    suite.prepare(e.x, e.y, e.yaw, e.z + 3.0)  # z guessed wrong: not used
-    _, bev, cams = suite._prepared
-    miss = suite.render(snap)
-    assert miss["bev"] is not bev[1] and miss["rgb_front"] is not cams["front"][1]["rgb"]
-    suite.prepare(e.x + 1.0, e.y, e.yaw, e.z)  # and used once at most: the next frame renders its own
-    suite.render(snap)
-    again = suite.render(snap)
-    for name in names:
-        for other in (hit, miss, again):
-            assert np.array_equal(plain[name], other[name]), name
-    assert (plain["bev"] > 0).any() and plain["rgb_front"].std() > 0
-
-
 def test_nothing_requested_builds_nothing(world, tmp_path):
     suite = SensorSuite(world, [], SensorConfig(cache_dir=tmp_path))
     assert suite.raster is None and suite.render(snapshot(ego(0.0, 0.0))) == {}

@@ -176,11 +176,9 @@ def bev_ground(static: BevStatic, ego_xy, ego_yaw_rad: float, cfg: BevConfig) ->
     return m, warp_static(static.raster, m, cfg)
 
 
-def render_bev(static: BevStatic, snapshot: WorldSnapshot, cfg: BevConfig,
-               ground: tuple[np.ndarray, np.ndarray] | None = None) -> np.ndarray:
-    """The BEV semantic map (H, W) uint8 of :class:`BevClass` for ``snapshot``; a pure function.
-    ``ground``: :func:`bev_ground` for the snapshot's ego, made beforehand (it is drawn on)."""
-    m, image = ground or bev_ground(static, snapshot.ego.xy, snapshot.ego.yaw, cfg)
+def render_bev(static: BevStatic, snapshot: WorldSnapshot, cfg: BevConfig) -> np.ndarray:
+    """The BEV semantic map (H, W) uint8 of :class:`BevClass` for ``snapshot``; a pure function."""
+    m, image = bev_ground(static, snapshot.ego.xy, snapshot.ego.yaw, cfg)
     draw_lights(image, static, snapshot, m, cfg)
     draw_actors(image, snapshot, m, cfg)
     return image

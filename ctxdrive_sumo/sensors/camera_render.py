@@ -98,19 +98,16 @@ def camera_grounds(static: CameraStatic, views: Mapping[str, CameraView], output
 
 
 def render_cameras(static: CameraStatic, views: Mapping[str, CameraView], snapshot: WorldSnapshot,
-                   outputs: Mapping[str, frozenset[str]],
-                   grounds: Mapping[str, tuple[CameraPose, dict]] | None = None) -> dict[str, dict[str, np.ndarray]]:
+                   outputs: Mapping[str, frozenset[str]]) -> dict[str, dict[str, np.ndarray]]:
     """Render the cameras named in ``outputs`` (camera name -> requested outputs): name -> {'rgb':
     (H, W, 3) uint8, 'semantic': (H, W) uint8, 'depth': (H, W) float32 m}, only the requested keys.
-    ``grounds``: :func:`camera_grounds` for the snapshot's ego, made beforehand (they are painted on).
     A pure function of its arguments."""
     if not outputs:
         return {}
     far = max(views[name].cfg.far_m for name in outputs)
     faces = frame_faces(static, snapshot, far + 5.0)
     ego = snapshot.ego
-    if grounds is None:
-        grounds = camera_grounds(static, views, outputs, ego.xy, ego.z, ego.yaw)
+    grounds = camera_grounds(static, views, outputs, ego.xy, ego.z, ego.yaw)
     rigs: dict[tuple[float, ...], list[str]] = {}  # cameras mounted at one point share culls, fog and projection
     for name in outputs:
         cfg = views[name].cfg

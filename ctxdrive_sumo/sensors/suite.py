@@ -17,9 +17,9 @@ from typing import Sequence
 
 import numpy as np
 
-from ctxdrive_sumo.sensors.bev import BevStatic, bev_ground, render_bev
+from ctxdrive_sumo.sensors.bev import BevStatic, render_bev
 from ctxdrive_sumo.sensors.camera import CameraStatic, build_camera_static, make_view
-from ctxdrive_sumo.sensors.camera_render import camera_grounds, render_cameras
+from ctxdrive_sumo.sensors.camera_render import render_cameras
 from ctxdrive_sumo.sensors.config import SensorConfig, default_cache_dir
 from ctxdrive_sumo.sensors.signals import light_strips
 from ctxdrive_sumo.sensors.static_raster import StaticRaster, load_static_raster
@@ -60,7 +60,6 @@ class SensorSuite:
         self._bev: BevStatic | None = None
         self._camera: CameraStatic | None = None
         self._views = {}
-        self._prepared = None  # (pose key, BEV ground, camera grounds) made by prepare()
         if self.names:
             cache = (self.config.cache_dir or default_cache_dir()) if self.config.use_cache else None
             self._raster = load_static_raster(world, self.config.raster, cache)
@@ -77,30 +76,13 @@ class SensorSuite:
         """The static raster (None when no sensor was requested)."""
         return self._raster
 
-    def prepare(self, x: float, y: float, yaw: float, z: float) -> None:
-        """Make the next frame's layers that depend on the ego's pose alone (the BEV's static
-        classes, the cameras' sky and ground), for an ego at this pose: the runner calls it while
-        SUMO steps to the next tick, where the ego's x, y and yaw are known and its z (SUMO's)
-        is guessed.  :meth:`render` uses them when its snapshot's ego is at exactly this pose
-        (z bit for bit) and makes its own otherwise, so the images are the same either way."""
-        xy = np.array((x, y), dtype=np.float64)
-        bev = bev_ground(self._bev, xy, yaw, self.config.bev) if self._bev is not None else None
-        cams = (camera_grounds(self._camera, self._views, self._camera_outputs, xy, z, yaw)
-                if self._camera is not None else None)
-        self._prepared = (x, y, yaw, z.hex()), bev, cams
-
     def render(self, snapshot: WorldSnapshot) -> dict[str, np.ndarray]:
         """Render every requested sensor for ``snapshot``: name -> array (see module docstring)."""
         out: dict[str, np.ndarray] = {}
-        prepared, self._prepared = self._prepared, None
-        ego = snapshot.ego
-        bev = cams = None
-        if prepared is not None and prepared[0] == (ego.x, ego.y, ego.yaw, float(ego.z).hex()):
-            _, bev, cams = prepared
         if self._bev is not None:
-            out["bev"] = render_bev(self._bev, snapshot, self.config.bev, bev)
+            out["bev"] = render_bev(self._bev, snapshot, self.config.bev)
         if self._camera is not None:
-            images = render_cameras(self._camera, self._views, snapshot, self._camera_outputs, cams)
+            images = render_cameras(self._camera, self._views, snapshot, self._camera_outputs)
             for cam, kinds in images.items():
                 for kind, image in kinds.items():
                     out[f"{kind}_{cam}"] = image
