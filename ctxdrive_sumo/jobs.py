@@ -57,6 +57,34 @@ def workers_arg(text: str) -> int:
         raise argparse.ArgumentTypeError(f"expected a whole number or auto, got {text!r}") from None
 
 
+def add_job_arguments(p: argparse.ArgumentParser) -> None:
+    """``--workers`` and ``--ray``, as sumo-eval and sumo-collect both take them."""
+    p.add_argument("--workers", type=workers_arg, metavar="N",
+                   help="job processes driving routes side by side, one SUMO each (default 1; with "
+                        "--ray: this machine's cores); auto: one per core, the fastest")
+    p.add_argument("--ray", nargs="?", const="", metavar="ADDRESS",
+                   help="drive the jobs as Ray tasks: on the cluster at ADDRESS (HOST:PORT, auto), or on a "
+                        "local Ray without ADDRESS (needs the ray extra; scenario files on a shared path)")
+
+
+def workers_of(args: argparse.Namespace) -> int:
+    """The job count of parsed :func:`add_job_arguments`: as given, else this machine's cores with
+    ``--ray`` and 1 without."""
+    if args.workers is not None:
+        return args.workers
+    return usable_cores() if args.ray is not None else 1
+
+
+def check_job_options(workers: int, ray: str | None) -> None:
+    """A UserError for a job count that does not fit: 1 .. 4 x cores here, at least 1 on a cluster
+    (whose size is not known here)."""
+    if ray:
+        if workers < 1:
+            raise UserError(f"--workers must be at least 1, got {workers}")
+    elif workers != 1 or ray is not None:
+        check_workers(workers)
+
+
 def torch_threads(workers: int) -> int:
     """Torch intra-op threads per job process: the cores shared out, at least one."""
     return max(1, usable_cores() // workers)

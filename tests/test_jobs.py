@@ -100,33 +100,49 @@ def test_check_workers():
 
 
 
-def test_collect_workers_2_writes_the_logs_of_workers_1(tmp_path, small_dataset):
-    """sumo-collect --workers 2 over the two town01 routes of the shared small data set (collected
-    with one process): the same log arrays, and the same meta.json but for the wall time and the
-    relative paths."""
+def _assert_same_logs(one_dir, other_dir, folders) -> None:
+    """The same log arrays, and the same meta.json but for the wall time and the relative paths."""
     import json
 
     import numpy as np
-
-    from ctxdrive_sumo.cli.collect import main as collect_main
-    name = "town01_train_tiny"
-    out = tmp_path / "two"
-    assert collect_main([str(REPO / "scenarios" / f"{name}.sumocfg"), "--out", str(out), "--route-ids", "1,4",
-                         "--workers", "2", "-q"]) == 0
-    one_dir, two_dir = small_dataset / name / name, out / name
-    folders = sorted(p.name for p in one_dir.iterdir() if p.is_dir())
-    assert folders == sorted(p.name for p in two_dir.iterdir() if p.is_dir()) == ["route1_rep0", "route4_rep0"]
+    assert sorted(p.name for p in other_dir.iterdir() if p.is_dir()) == folders
     for folder in folders:
-        metas = [json.loads((d / folder / "meta.json").read_text()) for d in (one_dir, two_dir)]
+        metas = [json.loads((d / folder / "meta.json").read_text()) for d in (one_dir, other_dir)]
         for m in metas:  # the wall time, and the paths relative to each data folder, differ
             m.pop("wall_time_s")
             for entry in (m["scenario_file"], m["network"], *m["additional"]):
                 entry.pop("relpath")
         assert metas[0] == metas[1] and metas[0]["frames"] > 0
-        with np.load(one_dir / folder / "log.npz") as a, np.load(two_dir / folder / "log.npz") as b:
+        with np.load(one_dir / folder / "log.npz") as a, np.load(other_dir / folder / "log.npz") as b:
             assert sorted(a.files) == sorted(b.files)
             for key in a.files:
                 np.testing.assert_array_equal(a[key], b[key], err_msg=f"{folder}: {key}")
+
+
+def test_collect_workers_2_writes_the_logs_of_workers_1(tmp_path, small_dataset):
+    """sumo-collect --workers 2 over the two town01 routes of the shared small data set (collected
+    with one process) writes the same logs."""
+    from ctxdrive_sumo.cli.collect import main as collect_main
+    name = "town01_train_tiny"
+    out = tmp_path / "two"
+    assert collect_main([str(REPO / "scenarios" / f"{name}.sumocfg"), "--out", str(out), "--route-ids", "1,4",
+                         "--workers", "2", "-q"]) == 0
+    one_dir = small_dataset / name / name
+    folders = sorted(p.name for p in one_dir.iterdir() if p.is_dir())
+    assert folders == ["route1_rep0", "route4_rep0"]
+    _assert_same_logs(one_dir, out / name, folders)
+
+
+def test_collect_on_a_local_ray_writes_the_logs_of_one_process(tmp_path, small_dataset):
+    """sumo-collect --ray (a local Ray, one CPU): route 1 of the shared small data set, recorded in a
+    Ray actor, is the log one process wrote."""
+    pytest.importorskip("ray")
+    from ctxdrive_sumo.cli.collect import main as collect_main
+    name = "town01_train_tiny"
+    out = tmp_path / "ray"
+    assert collect_main([str(REPO / "scenarios" / f"{name}.sumocfg"), "--out", str(out), "--route-ids", "1",
+                         "--ray", "--workers", "1", "-q"]) == 0
+    _assert_same_logs(small_dataset / name / name, out / name, ["route1_rep0"])
 
 
 def test_collect_bad_workers_exit_2(tmp_path, capsys):

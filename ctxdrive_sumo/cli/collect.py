@@ -15,7 +15,7 @@ import sys
 from pathlib import Path
 
 from ctxdrive_sumo.errors import UserError, run_command
-from ctxdrive_sumo.jobs import workers_arg
+from ctxdrive_sumo.jobs import add_job_arguments, workers_of
 
 PROG = "sumo-collect"
 
@@ -35,9 +35,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--noise", type=float, default=0.0,
                    help="probability per second of a 1 s steering/speed noise burst (DART-like; default 0)")
     p.add_argument("--max-ticks", type=int, help=argparse.SUPPRESS)  # smoke runs: cut every route
-    p.add_argument("--workers", type=workers_arg, default=1, metavar="N",
-                   help="job processes driving routes side by side, one SUMO each (default 1; auto: one "
-                        "per core; as sumo-eval)")
+    add_job_arguments(p)
     p.add_argument("--no-events", action="store_true",
                    help="leave out the hazard events of <stem>.events.json beside the route file")
     p.add_argument("-q", "--quiet", action="store_true", help="no progress bars, no summary")
@@ -54,7 +52,7 @@ def parse_options(argv: list[str]):
         raise UserError(f"--route-ids: {exc}") from None
     return CollectOptions(scenarios=tuple(a.scenarios), out=a.out, route_ids=ids, repetitions=a.repetitions,
                           seed=a.seed, hz=a.hz, horizon=a.horizon, render=a.render, noise=a.noise, quiet=a.quiet,
-                          max_ticks=a.max_ticks, workers=a.workers, no_events=a.no_events)
+                          max_ticks=a.max_ticks, workers=workers_of(a), ray=a.ray, no_events=a.no_events)
 
 
 def summary_main(argv: list[str]) -> int:

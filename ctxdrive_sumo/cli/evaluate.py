@@ -21,7 +21,7 @@ from datetime import datetime, timezone
 from pathlib import Path
 
 from ctxdrive_sumo.errors import UserError, run_command
-from ctxdrive_sumo.jobs import workers_arg
+from ctxdrive_sumo.jobs import add_job_arguments, workers_of
 
 DEFAULT_REPORTS = Path("reports")
 
@@ -53,12 +53,8 @@ class EvalOptions:
     def __post_init__(self):
         if self.repetitions < 1:
             raise UserError("--repetitions must be at least 1")
-        if self.ray:  # a cluster: its size is not known here
-            if self.workers < 1:
-                raise UserError(f"--workers must be at least 1, got {self.workers}")
-        elif self.workers != 1 or self.ray is not None:
-            from ctxdrive_sumo.jobs import check_workers
-            check_workers(self.workers)
+        from ctxdrive_sumo.jobs import check_job_options
+        check_job_options(self.workers, self.ray)
         if self.gui and (self.workers != 1 or self.ray is not None):
             raise UserError("--gui shows one simulation: use it with --workers 1, without --ray")
         if self.resume and self.out is None:
@@ -85,12 +81,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="scoring protocol (longest6: stop-sign penalty 1.0)")
     p.add_argument("--resume", action="store_true", help="continue the run in --out; finished routes are kept")
     p.add_argument("--gui", action="store_true", help="watch the run in sumo-gui (needs the gui extra)")
-    p.add_argument("--workers", type=workers_arg, metavar="N",
-                   help="job processes driving routes side by side, one SUMO each (default 1; with "
-                        "--ray: this machine's cores); auto: one per core, the fastest")
-    p.add_argument("--ray", nargs="?", const="", metavar="ADDRESS",
-                   help="drive the jobs as Ray tasks: on the cluster at ADDRESS (HOST:PORT, auto), or on a "
-                        "local Ray without ADDRESS (needs the ray extra; scenario files on a shared path)")
+    add_job_arguments(p)
     p.add_argument("--max-ticks", type=int, help=argparse.SUPPRESS)  # smoke runs: cut every route
     p.add_argument("--check", action="store_true", help="plan and describe the routes without driving them")
     p.add_argument("--video", action="store_true", help="write an MP4 per route (BEV + cameras) into the run folder")
@@ -111,11 +102,7 @@ def parse_options(argv: list[str] | None) -> EvalOptions:
         raise UserError("--checkpoint is shorthand for --agent-config: give one of them")
     from ctxdrive_sumo.sweep import sweep_entries
     pairs = sweep_entries(a.agent or [], a.checkpoint or ([a.agent_config] if a.agent_config else []))
-    if a.workers is not None:
-        workers = a.workers
-    else:
-        from ctxdrive_sumo.jobs import usable_cores
-        workers = usable_cores() if a.ray is not None else 1
+    workers = workers_of(a)
     return EvalOptions(scenario=a.scenario, routes=a.routes, route_ids=ids, repetitions=a.repetitions, seed=a.seed,
                        out=a.out, agent=pairs[0][0], agent_config=pairs[0][1], protocol=a.protocol,
                        resume=a.resume, gui=a.gui, check=a.check, video=a.video, quiet=a.quiet,

@@ -47,14 +47,14 @@ class CollectOptions:
     quiet: bool = False
     max_ticks: int | None = None  # stop each route after this many ticks (tests, smoke runs)
     workers: int = 1  # job processes driving routes side by side (jobs.py)
+    ray: str | None = None  # a Ray cluster's address, '' for a local Ray; None: no Ray (as sumo-eval)
     no_events: bool = False  # leave out the hazard events of <stem>.events.json
 
     def __post_init__(self):
         if not self.scenarios:
             raise UserError("give at least one scenario (.sumocfg)")
-        if self.workers != 1:
-            from ctxdrive_sumo.jobs import check_workers
-            check_workers(self.workers)
+        from ctxdrive_sumo.jobs import check_job_options
+        check_job_options(self.workers, self.ray)
         if self.repetitions < 1:
             raise UserError("--repetitions must be at least 1")
         if not 0 < self.hz <= 20:
@@ -176,7 +176,7 @@ def _collect_scenario(opts: CollectOptions, out: Path, scenario, world, plans, e
             "step_length_s": scenario.step_length_s, "hz": opts.hz, "every_ticks": every, "horizon": opts.horizon,
             "noise": asdict(NoiseConfig(opts.noise)), "context_radius_m": config.context_radius_m,
             "package_version": __version__}
-    if opts.workers > 1:  # the recorder runs in the job processes
+    if opts.workers > 1 or opts.ray is not None:  # the recorder runs in the job processes (or Ray actors)
         return _collect_parallel(opts, scenario, world, plans, run, config, scenario_dir, every, meta, done,
                                  extra_callbacks)
     driver = CollectionDriver(noise=NoiseConfig(opts.noise))
@@ -202,8 +202,8 @@ def _collect_scenario(opts: CollectOptions, out: Path, scenario, world, plans, e
 
 def _collect_parallel(opts: CollectOptions, scenario, world, plans, run, config, scenario_dir: Path, every: int,
                       meta: dict, done: set, extra_callbacks: Sequence[Callback]) -> list[dict]:
-    """The routes of one scenario driven and recorded by ``opts.workers`` job processes (jobs.py);
-    ``extra_callbacks`` and the progress see each route as it ends."""
+    """The routes of one scenario driven and recorded by ``opts.workers`` job processes (jobs.py), or
+    Ray actors with ``opts.ray``; ``extra_callbacks`` and the progress see each route as it ends."""
     from ctxdrive_sumo.cli.progress import ProgressCallback
     from ctxdrive_sumo.jobs import CollectJobSetup, run_routes_parallel
     setup = CollectJobSetup(scenario_cfg=scenario.cfg_path, run=run, episode=config, scenario_dir=scenario_dir,
@@ -211,7 +211,8 @@ def _collect_parallel(opts: CollectOptions, scenario, world, plans, run, config,
                             render_horizon=opts.horizon if opts.render else None)
     callbacks = [*extra_callbacks, *(() if opts.quiet else (ProgressCallback(),))]
     try:
-        results = run_routes_parallel(run, world, plans, setup, opts.workers, callbacks, done)
+        results = run_routes_parallel(run, world, plans, setup, opts.workers, callbacks, done,
+                                      ray_address=opts.ray)
     except OSError as exc:  # a full or vanished output folder: one line, finished routes stay
         raise UserError(f"--out {opts.out}: cannot write the data: {exc.strerror or exc}") from None
     if done and not opts.quiet:
