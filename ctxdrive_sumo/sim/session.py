@@ -348,9 +348,8 @@ class SumoSession:
         c, s = math.cos(yaw), math.sin(yaw)
         gone = []
         for vid, fx, fy, angle, length, lane, speed in self._engine.vehicle_states():
-            other = sumo_angle_to_yaw(angle)
-            dx = fx - 0.5 * length * math.cos(other) - x  # its centre, from the ego's
-            dy = fy - 0.5 * length * math.sin(other) - y
+            cx, cy = front_to_centre(fx, fy, sumo_angle_to_yaw(angle), length)
+            dx, dy = cx - x, cy - y  # its centre, from the ego's
             gap = math.hypot(dx, dy) - half - 0.5 * length
             behind = lane.rsplit("_", 1)[0] == edge and dx * c + dy * s < 0.0
             if gap < margin or (behind and gap < margin + speed * speed / (2.0 * CLEAR_DECEL_MPS2)):
