@@ -1,13 +1,17 @@
 """One evaluation run: plan the routes, build the monitor per route, wire the callbacks.
 
 This is the glue between the CLI (which parses) and the runner (which drives):
-it turns an :class:`~ctxdrive_sumo.cli.evaluate.EvalOptions` into a run folder
-with reports, and handles ``--resume``.
+it turns an :class:`~ctxdrive_sumo.cli.evaluate.EvalOptions` and a
+:class:`~ctxdrive_sumo.suite.RunSet` (one sumocfg's routes, or a suite's) into a run folder
+with reports, and handles ``--resume``.  A suite's routes are driven in one run, each on its
+own sumocfg, so the reports (one record per route, keyed by route id and repetition) and the
+global summary cover them all.
 """
 
 from __future__ import annotations
 
 import sys
+from dataclasses import replace
 from pathlib import Path
 from typing import Sequence
 
@@ -16,10 +20,8 @@ from ctxdrive_sumo.events.report import EventsCsvWriter
 from ctxdrive_sumo.events.spec import route_events
 from ctxdrive_sumo.hooks import Callback, RouteStart, RunInfo
 from ctxdrive_sumo.monitor import Monitor, protocol_config
-from ctxdrive_sumo.routes import RoutePlan
-from ctxdrive_sumo.runner import EpisodeConfig, RouteOutcome, run_routes
-from ctxdrive_sumo.scenario import Scenario
-from ctxdrive_sumo.world.map import WorldMap
+from ctxdrive_sumo.runner import EpisodeConfig, RouteOutcome, drive_route, planned_jobs
+from ctxdrive_sumo.suite import RunPart, RunSet
 
 
 def _agent_label(spec: str) -> str:
@@ -36,9 +38,20 @@ def finalize_record(route: RouteStart, outcome: RouteOutcome):
     return outcome.record.with_run_info(route, wall_time_s=outcome.wall_time_s, **extra)
 
 
-def evaluate(opts, scenario: Scenario, world: WorldMap, plans: Sequence[RoutePlan], agent, out_dir: Path,
-             extra_callbacks: Sequence[Callback] = ()) -> list:
-    """Run ``agent`` on the planned routes and write the reports into ``out_dir``; returns all records.
+def part_runs(run: RunInfo, runset: RunSet, seed: int | None) -> dict[str, RunInfo]:
+    """Route id -> the RunInfo its route carries: the run's, with the route's own sumocfg (the
+    records' ``scenario``) and its seed (``seed``, else the sumocfg's)."""
+    out = {}
+    for part in runset.parts:
+        part_run = replace(run, scenario=part.scenario.name, scenario_path=part.scenario.cfg_path,
+                           seed=seed if seed is not None else part.scenario.seed)
+        out.update({plan.route_id: part_run for plan in part.plans})
+    return out
+
+
+def evaluate(opts, runset: RunSet, agent, out_dir: Path, extra_callbacks: Sequence[Callback] = ()) -> list:
+    """Run ``agent`` on the planned routes of ``runset`` and write the reports into ``out_dir``;
+    returns all records.
 
     With ``opts.resume`` the records already in ``out_dir`` are kept and their routes skipped.
     """
@@ -48,12 +61,17 @@ def evaluate(opts, scenario: Scenario, world: WorldMap, plans: Sequence[RoutePla
     workers = getattr(opts, "workers", 1)
     parallel = workers > 1 or getattr(opts, "ray", None) is not None
     max_ticks = getattr(opts, "max_ticks", None)
-    events = {} if getattr(opts, "no_events", False) else route_events(scenario.routes_path, world, plans)
+    events = {}
+    if not getattr(opts, "no_events", False):
+        for part in runset.parts:
+            events.update(route_events(part.scenario.routes_path, part.world, part.plans))
     protocol = protocol_config(opts.protocol)
-    seed = opts.seed if opts.seed is not None else scenario.seed
-    run = RunInfo(scenario=scenario.name, scenario_path=scenario.cfg_path, out_dir=Path(out_dir),
+    plans = runset.plans
+    seed = opts.seed if opts.seed is not None else runset.parts[0].scenario.seed
+    run = RunInfo(scenario=runset.name, scenario_path=runset.path, out_dir=Path(out_dir),
                   agent=_agent_label(opts.agent), seed=seed, protocol=protocol.name,
                   route_ids=tuple(p.route_id for p in plans), repetitions=opts.repetitions)
+    runs = part_runs(run, runset, opts.seed)
     planned = [(p.route_id, rep) for rep in range(opts.repetitions) for p in plans]
     sensor_names = list(getattr(agent, "sensors", lambda: [])())
     if opts.resume:
@@ -75,9 +93,9 @@ def evaluate(opts, scenario: Scenario, world: WorldMap, plans: Sequence[RoutePla
     callbacks.extend(extra_callbacks)
     config = EpisodeConfig(gui=opts.gui, max_ticks=max_ticks, events=events)
     if parallel:
-        new = _evaluate_parallel(opts, scenario, world, plans, run, config, callbacks, done, workers, writer)
+        new = _evaluate_parallel(opts, runset, run, runs, config, callbacks, done, workers, writer)
     else:
-        new = _evaluate_here(scenario, world, plans, agent, run, protocol, sensor_names, config, callbacks, done)
+        new = _evaluate_here(runset, agent, run, runs, protocol, sensor_names, config, callbacks, done)
     # a route run again (a stale record of an old run folder) replaces its previous record
     records = sorted({r.key: r for r in [*previous, *new]}.values(), key=lambda r: r.index)
     if not opts.quiet:
@@ -86,19 +104,35 @@ def evaluate(opts, scenario: Scenario, world: WorldMap, plans: Sequence[RoutePla
     return records
 
 
-def _evaluate_here(scenario, world, plans, agent, run, protocol, sensor_names, config, callbacks, done) -> list:
-    """The routes driven one after another in this process; returns the new records."""
-    make_sensors = None
-    if sensor_names:
-        from ctxdrive_sumo.sensors.suite import SensorSuite
-        # An agent trained on another rig or resolution names it (Agent.sensor_config); else the defaults.
-        sensor_config = getattr(agent, "sensor_config", lambda: None)()
-        make_sensors = lambda w: SensorSuite(w, sensor_names, sensor_config)  # noqa: E731
+def _evaluate_here(runset: RunSet, agent, run: RunInfo, runs: dict[str, RunInfo], protocol, sensor_names,
+                   config: EpisodeConfig, callbacks: Sequence[Callback], done) -> list:
+    """The routes driven one after another in this process, each on its part's scenario and world
+    (:func:`~ctxdrive_sumo.runner.drive_route`), between the run's ``on_run_start`` and
+    ``on_run_end``; returns the new records."""
+    # An agent trained on another rig or resolution names it (Agent.sensor_config); else the defaults.
+    sensor_config = getattr(agent, "sensor_config", lambda: None)() if sensor_names else None
+    suites: dict[int, object] = {}  # part index -> its SensorSuite, made when a route first needs it
 
-    return run_routes(run, scenario, world, plans, agent,
-                      make_monitor=lambda w, plan: Monitor(w, plan, protocol, scenario.step_length_s),
-                      make_sensors=make_sensors, callbacks=callbacks, config=config, done=done,
-                      finalize=finalize_record)
+    def sensors(k: int, part: RunPart):
+        if sensor_names and k not in suites:
+            from ctxdrive_sumo.sensors.suite import SensorSuite
+            suites[k] = SensorSuite(part.world, sensor_names, sensor_config)
+        return suites.get(k)
+
+    index_of = {plan.route_id: k for k, part in enumerate(runset.parts) for plan in part.plans}
+    records = []
+    for cb in callbacks:
+        cb.on_run_start(run)
+    for plan, rep, index in planned_jobs(run, runset.plans, done):
+        k = index_of[plan.route_id]
+        part = runset.parts[k]
+        monitor = Monitor(part.world, plan, protocol, part.scenario.step_length_s)
+        _, record = drive_route(runs[plan.route_id], part.scenario, part.world, plan, rep, index, agent, monitor,
+                                sensors(k, part), callbacks, config, finalize_record)
+        records.append(record)
+    for cb in callbacks:
+        cb.on_run_end(run, records)
+    return records
 
 
 class _Collected(Callback):
@@ -111,20 +145,25 @@ class _Collected(Callback):
         self.records.append(record)
 
 
-def _evaluate_parallel(opts, scenario, world, plans, run, config, callbacks, done, workers: int, writer) -> list:
+def _evaluate_parallel(opts, runset: RunSet, run: RunInfo, runs: dict[str, RunInfo], config, callbacks, done,
+                       workers: int, writer) -> list:
     """The routes driven by ``workers`` job processes (jobs.py), or Ray actors with ``opts.ray``; the
     callbacks run here.  The agent is built in the job processes only: the first one set up tells
-    the report writer its sensors."""
+    the report writer its sensors.  A suite's other sumocfgs go to the job processes as ``parts``."""
     from ctxdrive_sumo.jobs import EvalJobSetup, run_routes_parallel, torch_threads
-    setup = EvalJobSetup(scenario_cfg=scenario.cfg_path, routes_path=scenario.routes_path, run=run,
-                         agent_spec=opts.agent, agent_config=opts.agent_config, episode=config,
-                         video_dir=run.out_dir / "videos" if opts.video else None,
-                         torch_threads=torch_threads(workers))
+    first, others = runset.parts[0], runset.parts[1:]
+    setup = EvalJobSetup(scenario_cfg=first.scenario.cfg_path, routes_path=first.scenario.routes_path,
+                         run=runs[first.plans[0].route_id], agent_spec=opts.agent, agent_config=opts.agent_config,
+                         episode=config, video_dir=run.out_dir / "videos" if opts.video else None,
+                         torch_threads=torch_threads(workers),
+                         parts=tuple((runs[p.plans[0].route_id], p.scenario.routes_path,
+                                      tuple(plan.route_id for plan in p.plans)) for p in others))
+    worlds = {plan.route_id: (runs[plan.route_id], part.world) for part in runset.parts for plan in part.plans}
     collected = _Collected()
 
     def on_ready(info: dict) -> None:
         writer.sensors = tuple(info["sensors"])
 
-    run_routes_parallel(run, world, plans, setup, workers, [*callbacks, collected], done, on_ready=on_ready,
-                        ray_address=getattr(opts, "ray", None))
+    run_routes_parallel(run, first.world, runset.plans, setup, workers, [*callbacks, collected], done,
+                        on_ready=on_ready, ray_address=getattr(opts, "ray", None), parts=worlds)
     return collected.records

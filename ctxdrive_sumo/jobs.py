@@ -18,7 +18,7 @@ import os
 import sys
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Callable, Sequence
+from typing import TYPE_CHECKING, Any, Callable, Mapping, Sequence
 
 from ctxdrive_sumo.errors import UserError
 from ctxdrive_sumo.hooks import Callback, RouteStart, RunInfo
@@ -123,6 +123,10 @@ class EvalJobSetup:
     episode: EpisodeConfig
     video_dir: Path | None = None
     torch_threads: int = 1
+    #: a suite's other sumocfgs (``ctxdrive_sumo.suite``), each as (the RunInfo its records carry, whose
+    #: ``scenario_path`` is the sumocfg; its route file; its route ids): a job on one of those ids is
+    #: driven there, on the scenario and world loaded when a job first needs them
+    parts: tuple[tuple[RunInfo, Path, tuple[str, ...]], ...] = ()
 
     def build(self) -> "_EvalJobRunner":
         return _EvalJobRunner(self)
@@ -165,18 +169,37 @@ class _EvalJobRunner(_JobRunner):
         super().__init__(setup.scenario_cfg, setup.routes_path, setup.run, setup.episode)
         self.agent = create_agent(setup.agent_spec, setup.agent_config)
         _limit_torch_threads(setup.torch_threads)
-        self.sensor_suite = None
-        names = list(getattr(self.agent, "sensors", lambda: [])())
-        if names:
-            from ctxdrive_sumo.sensors.suite import SensorSuite
-            self.sensor_suite = SensorSuite(self.world, names, getattr(self.agent, "sensor_config", lambda: None)())
+        self._sensor_names = list(getattr(self.agent, "sensors", lambda: [])())
+        self._sensor_config = getattr(self.agent, "sensor_config", lambda: None)() if self._sensor_names else None
+        self.sensor_suite = self._make_sensors(self.world)
+        self._other_parts = {rid: (run, routes) for run, routes, ids in setup.parts for rid in ids}
+        self._parts: dict[Path, tuple[_JobRunner, Any]] = {}
         self.callbacks: list[Callback] = []
         if setup.video_dir is not None:
             from ctxdrive_sumo.sensors.debug import VideoWriterCallback
             self.callbacks.append(VideoWriterCallback(setup.video_dir))
 
+    def _make_sensors(self, world):
+        if not self._sensor_names:
+            return None
+        from ctxdrive_sumo.sensors.suite import SensorSuite
+        return SensorSuite(world, self._sensor_names, self._sensor_config)
+
+    def _runner_of(self, route_id: str) -> tuple[_JobRunner, Any]:
+        """The runner and sensors that drive ``route_id``: this process's first scenario, or the
+        suite part that has the route (loaded once, when a job first needs it)."""
+        other = self._other_parts.get(route_id)
+        if other is None:
+            return self, self.sensor_suite
+        run, routes = other
+        if run.scenario_path not in self._parts:
+            part = _JobRunner(run.scenario_path, routes, run, self.episode)
+            self._parts[run.scenario_path] = (part, self._make_sensors(part.world))
+        return self._parts[run.scenario_path]
+
     def run(self, job: Job, callbacks: Sequence[Callback] = ()) -> JobResult:
-        route, record = self.drive(job, self.agent, self.sensor_suite, [*self.callbacks, *callbacks])
+        runner, sensors = self._runner_of(job.route_id)
+        route, record = runner.drive(job, self.agent, sensors, [*self.callbacks, *callbacks])
         return JobResult(job=job, record=record, timeout_s=route.timeout_s)
 
     def info(self) -> dict:
@@ -279,13 +302,16 @@ def crashed_result(run: RunInfo, world, plan, setup, job: Job, why: str) -> JobR
 def run_routes_parallel(run: RunInfo, world, plans: Sequence, setup, workers: int,
                         callbacks: Sequence[Callback], done: set[tuple[str, int]] = frozenset(),
                         on_ready: Callable[[dict], None] | None = None,
-                        ray_address: str | None = None) -> list[JobResult]:
+                        ray_address: str | None = None,
+                        parts: Mapping[str, tuple[RunInfo, Any]] | None = None) -> list[JobResult]:
     """:func:`~ctxdrive_sumo.runner.run_routes` over ``workers`` processes: the same callbacks, here in
     the driver, with ``on_route_start`` and ``on_route_end`` called together as each job ends (no
     ``on_step``; a callback with ``on_job_progress(route, pct, sim_s, wall_s)`` hears the running
     jobs).  ``on_run_start`` waits for the first process to be set up (``on_ready(info)``), so a
     setup that fails writes nothing.  A job whose process died twice gets a "Failed - Simulation
-    crashed" record.  Returns the results of the jobs driven to their end, in run order."""
+    crashed" record.  A suite's ``parts`` map a route id to (the RunInfo its routes carry, its world);
+    without them every route has ``run`` and ``world``.  Returns the results of the jobs driven to
+    their end, in run order."""
     from ctxdrive_sumo.runner import planned_jobs
     by_id = {p.route_id: p for p in plans}
     jobs = [Job(plan.route_id, rep, index) for plan, rep, index in planned_jobs(run, plans, done)]
@@ -301,9 +327,13 @@ def run_routes_parallel(run: RunInfo, world, plans: Sequence, setup, workers: in
         for cb in callbacks:
             cb.on_run_start(run)
 
+    def part(route_id: str) -> tuple[RunInfo, Any]:
+        return parts[route_id] if parts else (run, world)
+
     def route_of(job: Job, timeout_s: float) -> RouteStart:
-        return RouteStart(run=run, route_id=job.route_id, repetition=job.repetition, index=job.index,
-                          plan=by_id[job.route_id], world=world, timeout_s=timeout_s)
+        route_run, route_world = part(job.route_id)
+        return RouteStart(run=route_run, route_id=job.route_id, repetition=job.repetition, index=job.index,
+                          plan=by_id[job.route_id], world=route_world, timeout_s=timeout_s)
 
     def report(result: JobResult) -> None:
         route = route_of(result.job, result.timeout_s)
@@ -318,7 +348,7 @@ def run_routes_parallel(run: RunInfo, world, plans: Sequence, setup, workers: in
         results.append(result)
 
     def on_crash(job: Job, why: str) -> None:
-        report(crashed_result(run, world, by_id[job.route_id], setup, job, why))
+        report(crashed_result(*part(job.route_id), by_id[job.route_id], setup, job, why))
 
     def on_progress(p) -> None:
         for cb in listeners:

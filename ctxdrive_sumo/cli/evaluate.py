@@ -7,6 +7,7 @@
     sumo-eval scenarios/town05_long.sumocfg --workers 2 --repetitions 3   # two routes at a time
     sumo-eval scenarios/town05_long.sumocfg --agent expert --agent my_agent.py:MyAgent   # a sweep
     sumo-eval scenarios/town05_long.sumocfg --ray ray-head:6379 --workers 32      # on a Ray cluster
+    sumo-eval scenarios/longest6.suite --protocol longest6      # a suite: 36 routes over six sumocfgs
 
 Bad input is reported as one line on stderr with exit code 2.
 """
@@ -64,7 +65,8 @@ class EvalOptions:
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="sumo-eval", description=__doc__.split("\n\n")[0],
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("scenario", type=Path, help="a .sumocfg; its ego routes are <stem>.routes.xml beside it")
+    p.add_argument("scenario", type=Path, help="a .sumocfg (its ego routes are <stem>.routes.xml beside it), or a "
+                                               ".suite file listing sumocfgs and their route ids (one run over all)")
     p.add_argument("--routes", type=Path, help="ego route file instead of the sidecar (Leaderboard XML)")
     p.add_argument("--route-ids", help="comma list and ranges of route ids, e.g. 16,18-20 (default: all)")
     p.add_argument("--repetitions", type=int, default=1, help="runs per route; repetition r uses seed S + r")
@@ -160,26 +162,45 @@ def default_out_dir(scenario_name: str) -> Path:
     return DEFAULT_REPORTS / f"{scenario_name}_{stamp}"
 
 
+def load_inputs(opts: EvalOptions):
+    """(name, path, [ScenarioRoutes], is a suite) of the command line's sumocfg or suite file, cut
+    to ``--route-ids``."""
+    from ctxdrive_sumo.scenario import load_scenario
+    from ctxdrive_sumo.suite import ScenarioRoutes, is_suite, load_suite, select
+    if is_suite(opts.scenario):
+        if opts.routes is not None:
+            raise UserError("--routes takes the routes of one sumocfg; a suite file names each sumocfg's routes")
+        suite, parts = load_suite(opts.scenario)
+        return suite.name, suite.path.resolve(), select(parts, opts.route_ids, suite.path), True
+    scenario = load_scenario(opts.scenario, opts.routes)
+    specs = select_routes(scenario.read_routes(), opts.route_ids, scenario.routes_path)
+    return scenario.name, scenario.cfg_path, [ScenarioRoutes(scenario, tuple(specs))], False
+
+
 def run(opts: EvalOptions) -> int:
     from ctxdrive_sumo.paths import writable_dir
     from ctxdrive_sumo.routes import plan_route
-    from ctxdrive_sumo.scenario import load_scenario
+    from ctxdrive_sumo.suite import RunPart, RunSet
     from ctxdrive_sumo.world.map import load_world
 
     if opts.gui and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
         raise UserError("--gui needs a display: set DISPLAY, or run under xvfb-run")
-    scenario = load_scenario(opts.scenario, opts.routes)
-    specs = select_routes(scenario.read_routes(), opts.route_ids, scenario.routes_path)
-    world = load_world(scenario.net_path, scenario.additional_files)
+    name, path, inputs, suite = load_inputs(opts)
+    worlds = [load_world(p.scenario.net_path, p.scenario.additional_files) for p in inputs]
     if opts.check:
         from ctxdrive_sumo.events.spec import scenario_events
-        return check_routes(scenario, world, specs, events=() if opts.no_events else scenario_events(scenario.routes_path))
-    plans = [plan_route(world, spec) for spec in specs]  # a bad route fails before anything runs
+        codes = [check_routes(p.scenario, world, list(p.specs),
+                              events=() if opts.no_events else scenario_events(p.scenario.routes_path))
+                 for p, world in zip(inputs, worlds)]
+        return max(codes)
+    # a bad route fails before anything runs
+    runset = RunSet(name, path, tuple(RunPart(p.scenario, world, tuple(plan_route(world, s) for s in p.specs))
+                                      for p, world in zip(inputs, worlds)), suite=suite)
     if opts.sweep:
-        return _run_sweep(opts, scenario, world, plans)
+        return _run_sweep(opts, runset)
     # and so does a bad --out; the folder itself is made by the report writer, once every input is checked
-    out_dir = writable_dir(opts.out or default_out_dir(scenario.name), "--out", keep=False)
-    return 0 if _evaluate_one(opts, scenario, world, plans, out_dir) is not None else 1
+    out_dir = writable_dir(opts.out or default_out_dir(name), "--out", keep=False)
+    return 0 if _evaluate_one(opts, runset, out_dir) is not None else 1
 
 
 def _check_agent(spec: str, config: str | None) -> None:
@@ -192,31 +213,31 @@ def _check_agent(spec: str, config: str | None) -> None:
         raise AgentError(f"{config}: agent config not found")
 
 
-def _evaluate_one(opts: EvalOptions, scenario, world, plans, out_dir: Path):
+def _evaluate_one(opts: EvalOptions, runset, out_dir: Path):
     """One run folder: the agent set up here (one process), or in the job processes only."""
     from ctxdrive_sumo.agents.loader import create_agent
     from ctxdrive_sumo.evaluation import evaluate
     if opts.workers > 1 or opts.ray is not None:
         _check_agent(opts.agent, opts.agent_config)
-        return evaluate(opts, scenario, world, plans, None, out_dir=out_dir)
+        return evaluate(opts, runset, None, out_dir=out_dir)
     agent = create_agent(opts.agent, opts.agent_config)
     try:
-        return evaluate(opts, scenario, world, plans, agent, out_dir=out_dir)
+        return evaluate(opts, runset, agent, out_dir=out_dir)
     finally:
         destroy = getattr(agent, "destroy", None)
         if destroy is not None:
             destroy()
 
 
-def _run_sweep(opts: EvalOptions, scenario, world, plans) -> int:
+def _run_sweep(opts: EvalOptions, runset) -> int:
     """Every (agent, config) of ``opts.sweep`` into its folder of one sweep folder, then the comparison."""
     from ctxdrive_sumo.paths import writable_dir
     from ctxdrive_sumo.sweep import COMPARISON_CSV, labelled, run_sweep
     for agent, config in opts.sweep:
         _check_agent(agent, config)
-    sweep_dir = writable_dir(opts.out or default_out_dir(f"{scenario.name}_sweep"), "--out", keep=False)
+    sweep_dir = writable_dir(opts.out or default_out_dir(f"{runset.name}_sweep"), "--out", keep=False)
     entries = labelled(opts.sweep)
-    rows = run_sweep(opts, sweep_dir, entries, lambda sub: _evaluate_one(sub, scenario, world, plans, sub.out))
+    rows = run_sweep(opts, sweep_dir, entries, lambda sub: _evaluate_one(sub, runset, sub.out))
     if len(rows) < len(entries):
         return 1
     if not opts.quiet:

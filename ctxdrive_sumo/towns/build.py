@@ -3,7 +3,9 @@
 Outputs in ``out_dir`` (normally ``scenarios/``):
 ``src/<town>/`` (plain XML + ``.netccfg``), ``<town>.net.xml``, ``<town>.obstacles.add.xml``,
 ``<town>.vehicles.rou.xml``, ``<town>.persons.rou.xml``, and per route set
-``<stem>.sumocfg`` + ``<stem>.routes.xml`` + ``<stem>.events.json`` (hazard events, ``towns/events.py``).
+``<stem>.sumocfg`` + ``<stem>.routes.xml`` + ``<stem>.events.json`` (hazard events, ``towns/events.py``),
+and the town's part of the Longest6-style suite (``towns/longest6.py``: ``<town>_longest6.*`` with
+its dense traffic).
 """
 
 from __future__ import annotations
@@ -15,7 +17,7 @@ from ctxdrive_sumo.towns import egoroutes, obstacles, sumo_tools, traffic
 from ctxdrive_sumo.towns.config import TownConfig
 from ctxdrive_sumo.towns.roadgraph import RoadGraph
 
-PARTS = ("net", "obstacles", "traffic", "routes", "cfg", "events")
+PARTS = ("net", "obstacles", "traffic", "routes", "cfg", "events", "longest6")
 TIME_TO_TELEPORT_S = 240
 EVENTS_SEED = 18  # the hazard events' placement (towns/events.py)
 
@@ -75,6 +77,14 @@ def build_town(cfg: TownConfig, out_dir: Path, parts: tuple[str, ...] = PARTS,
             path = files[f"{spec.stem}.events"] = out_dir / f"{spec.stem}.events.json"
             n = build_events(out_dir / f"{spec.stem}.routes.xml", world, name, EVENTS_SEED, path)
             log(f"{spec.stem}: {n} hazard events")
+    if "longest6" in parts:
+        from ctxdrive_sumo.towns import longest6
+        from ctxdrive_sumo.world.map import load_world
+        net = net or read_net(net_path)
+        graph = RoadGraph(net)
+        elevated = {e for e, edge in graph.edges.items() if edge.getType() in cfg.elevated_types}
+        files.update(longest6.build(cfg, out_dir, graph, elevated, load_world(net_path), EVENTS_SEED,
+                                    TIME_TO_TELEPORT_S, log))
     return files
 
 

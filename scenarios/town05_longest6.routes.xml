@@ -1,0 +1,167 @@
+<?xml version='1.0' encoding='UTF-8'?>
+<routes>
+    <route id="24" town="town05" length="1502.6">
+        <waypoint x="215.20" y="538.98" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+        <waypoint x="212.00" y="482.60" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+        <waypoint x="215.20" y="413.00" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+        <waypoint x="215.20" y="333.25" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+        <waypoint x="212.00" y="264.60" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+        <waypoint x="195.40" y="244.80" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+        <waypoint x="175.00" y="241.60" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+        <waypoint x="127.70" y="241.60" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+        <waypoint x="108.40" y="215.40" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+        <waypoint x="108.40" y="148.20" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+        <waypoint x="91.80" y="131.60" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+        <waypoint x="21.40" y="131.60" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+        <waypoint x="-1.60" y="112.30" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+        <waypoint x="-1.60" y="36.68" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+        <waypoint x="39.80" y="-1.60" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+        <waypoint x="94.30" y="-1.60" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+        <waypoint x="190.71" y="-4.80" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+        <waypoint x="266.10" y="-1.60" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+        <waypoint x="286.60" y="21.38" z="0.58" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="286.60" y="98.69" z="6.18" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="286.60" y="176.07" z="7.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="286.60" y="259.58" z="7.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="286.60" y="331.08" z="7.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="286.60" y="408.59" z="7.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="286.60" y="485.98" z="6.57" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    </route>
+    <route id="25" town="town05" length="1782.5">
+        <waypoint x="75.61" y="131.60" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+        <waypoint x="21.40" y="131.60" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+        <waypoint x="-1.60" y="112.30" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+        <waypoint x="-1.60" y="36.68" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+        <waypoint x="39.80" y="-1.60" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+        <waypoint x="94.30" y="-1.60" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+        <waypoint x="190.71" y="-4.80" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+        <waypoint x="266.10" y="-1.60" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+        <waypoint x="286.60" y="21.38" z="0.58" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="286.60" y="69.73" z="4.08" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="286.60" y="145.00" z="7.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="286.60" y="188.80" z="7.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="286.60" y="259.60" z="7.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="289.80" y="330.40" z="7.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="289.80" y="401.20" z="7.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="289.80" y="439.00" z="7.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="289.80" y="520.27" z="4.08" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="289.80" y="568.62" z="0.58" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="303.90" y="585.20" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+        <waypoint x="375.80" y="585.20" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+        <waypoint x="438.60" y="585.20" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+        <waypoint x="455.20" y="568.60" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+        <waypoint x="452.00" y="492.59" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+        <waypoint x="455.20" y="416.46" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+        <waypoint x="452.00" y="365.70" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+        <waypoint x="452.00" y="264.80" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+        <waypoint x="455.20" y="193.00" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+        <waypoint x="455.20" y="113.01" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+        <waypoint x="452.00" y="37.00" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    </route>
+    <route id="26" town="town05" length="1277.3">
+        <waypoint x="183.96" y="128.40" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+        <waypoint x="195.40" y="128.40" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+        <waypoint x="221.60" y="147.70" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="224.80" y="209.19" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="221.60" y="270.81" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="221.60" y="332.30" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="195.40" y="351.60" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+        <waypoint x="137.40" y="351.60" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+        <waypoint x="79.40" y="351.60" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+        <waypoint x="21.40" y="351.60" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+        <waypoint x="4.80" y="367.70" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="4.80" y="440.60" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="4.80" y="514.93" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="14.90" y="585.20" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+        <waypoint x="83.34" y="585.20" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+        <waypoint x="156.96" y="585.20" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+        <waypoint x="200.60" y="585.20" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+        <waypoint x="304.19" y="585.20" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+        <waypoint x="377.80" y="585.20" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+        <waypoint x="438.60" y="588.40" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+        <waypoint x="484.60" y="588.40" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+        <waypoint x="552.30" y="585.20" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+        <waypoint x="585.70" y="585.20" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    </route>
+    <route id="27" town="town05" length="1356.9">
+        <waypoint x="150.08" y="235.20" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+        <waypoint x="195.40" y="232.00" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+        <waypoint x="215.20" y="215.40" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+        <waypoint x="212.00" y="150.72" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+        <waypoint x="215.20" y="86.08" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+        <waypoint x="212.00" y="21.40" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+        <waypoint x="195.40" y="4.80" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+        <waypoint x="125.70" y="4.80" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+        <waypoint x="47.14" y="4.80" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+        <waypoint x="4.80" y="38.17" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="4.80" y="112.30" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="21.40" y="128.40" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+        <waypoint x="91.80" y="128.40" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+        <waypoint x="111.60" y="148.20" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="111.60" y="215.40" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="92.30" y="241.60" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+        <waypoint x="65.00" y="244.80" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+        <waypoint x="21.40" y="248.00" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+        <waypoint x="4.80" y="264.60" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="4.80" y="332.30" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="21.40" y="348.40" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+        <waypoint x="91.80" y="348.40" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+        <waypoint x="108.40" y="331.80" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+        <waypoint x="108.40" y="270.60" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+        <waypoint x="108.40" y="209.40" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+        <waypoint x="108.40" y="148.20" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+        <waypoint x="126.20" y="128.40" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    </route>
+    <route id="28" town="town05" length="1407.0">
+        <waypoint x="386.16" y="131.60" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+        <waypoint x="377.80" y="131.60" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+        <waypoint x="358.00" y="147.20" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="351.60" y="175.00" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="354.80" y="217.90" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="351.60" y="332.80" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="322.20" y="351.60" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+        <waypoint x="257.53" y="351.60" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+        <waypoint x="192.87" y="351.60" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+        <waypoint x="128.20" y="351.60" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+        <waypoint x="108.40" y="331.80" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+        <waypoint x="108.40" y="262.60" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+        <waypoint x="108.40" y="176.60" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+        <waypoint x="108.40" y="99.00" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+        <waypoint x="108.40" y="21.40" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+        <waypoint x="92.30" y="4.80" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+        <waypoint x="16.90" y="1.60" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+        <waypoint x="1.60" y="57.99" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="1.60" y="114.30" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="1.60" y="195.73" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="1.60" y="264.60" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="4.80" y="332.30" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="4.80" y="407.45" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="4.80" y="482.60" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    </route>
+    <route id="29" town="town05" length="1247.6">
+        <waypoint x="262.54" y="351.60" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+        <waypoint x="244.60" y="351.60" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+        <waypoint x="218.40" y="332.30" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+        <waypoint x="215.20" y="305.00" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+        <waypoint x="212.00" y="264.60" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+        <waypoint x="195.40" y="244.80" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+        <waypoint x="137.39" y="248.00" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+        <waypoint x="79.41" y="244.80" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+        <waypoint x="21.40" y="248.00" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+        <waypoint x="4.80" y="264.60" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="4.80" y="332.35" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="4.80" y="400.11" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="4.80" y="440.60" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="4.80" y="535.61" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+        <waypoint x="24.55" y="585.20" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+        <waypoint x="92.30" y="585.20" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+        <waypoint x="108.40" y="568.60" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+        <waypoint x="108.40" y="498.53" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+        <waypoint x="108.40" y="428.47" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+        <waypoint x="108.40" y="366.20" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+        <waypoint x="108.40" y="288.33" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+        <waypoint x="108.40" y="217.40" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+        <waypoint x="108.40" y="148.20" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+        <waypoint x="93.80" y="131.60" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    </route>
+</routes>
