@@ -36,12 +36,21 @@ from ctxdrive_sumo.control import Control
 from ctxdrive_sumo.frames import centre_to_front, yaw_to_sumo_angle
 
 ACTOR_PREFIX = "ctxdrive_event."
+#: the role of DynamicObjectCrossing's parked car: CARLA spawns a static prop there, so the monitor
+#: scores a collision with it as one with the layout (:func:`is_static_prop`)
+PARKED_ROLE = "parked"
 TRIGGER_DISTANCE_M = 1.5
 PREPARE_BEFORE_M = 45.0
 EVENT_TIMEOUT_S = 40.0  # an event not completed this long after its start is completed anyway
 #: SUMO speed mode of a crossing car: its acceleration and deceleration limits kept; red lights, right
 #: of way and safe gaps ignored (it is placed on a free approach lane, see _free_foe)
 _RUN_RED_SPEED_MODE = 38
+
+
+def is_static_prop(actor_id: str) -> bool:
+    """Whether ``actor_id`` is a scripted actor that stands for one of CARLA's static props (the
+    parked car of DynamicObjectCrossing)."""
+    return actor_id.startswith(ACTOR_PREFIX) and actor_id.endswith("." + PARKED_ROLE)
 
 
 @dataclass
@@ -163,6 +172,7 @@ class EventDirector:
 
     # -- helpers for the scripts --------------------------------------------------------
     def actor_id(self, st: EventState, role: str) -> str:
+        """``ctxdrive_event.<event id>.<role>``."""
         return f"{ACTOR_PREFIX}{st.event.spec.event_id}.{role}"
 
     def extra_rows(self) -> list[tuple]:
@@ -284,7 +294,7 @@ def _crossing_prepare(d: EventDirector, st: EventState) -> None:
     scripted = [[d.actor_id(st, "crosser"), type_id, length, start[0], start[1], z, cross_yaw, 0.0]]
     if spec.type == "DynamicObjectCrossing" and spec.param("blocker", 1.0) > 0:
         back, off = spec.param("blocker_back_m", 5.0), half + 1.2
-        scripted.append([d.actor_id(st, "parked"), "DEFAULT_VEHTYPE", d.api.vehicletype.getLength("DEFAULT_VEHTYPE"),
+        scripted.append([d.actor_id(st, PARKED_ROLE), "DEFAULT_VEHTYPE", d.api.vehicletype.getLength("DEFAULT_VEHTYPE"),
                          x - tx * back + nx * off, y - ty * back + ny * off, z, yaw, 0.0])
     st.data.update(scripted=scripted, s_c=s_c, start=start, end=end, walking=-1, reach=side,
                    speed=spec.param("speed_mps", 2.0 if walker else 4.0),

@@ -7,7 +7,9 @@ obstacles, so driving onto one is never a collision.
 
 Classification (SUMO-ised): pedestrians -> pedestrian (0.50); every other actor
 kind (car, truck, motorcycle, bicycle: CARLA's 'vehicle.*') -> vehicle (0.60);
-obstacles -> layout (0.65).
+obstacles -> layout (0.65).  The parked car of a DynamicObjectCrossing event stands for
+CARLA's static prop ('static.prop.*'), so it is layout too (``sim.events.is_static_prop``),
+and like an obstacle it never becomes the "last id".
 
 Deduplication as LB1: a contact with the last counted other actor is ignored
 until 5 s have passed since the last counted collision; a contact within 3 m of
@@ -28,6 +30,7 @@ from ctxdrive_sumo.monitor.criteria.base import Criterion, RouteContext, registe
 from ctxdrive_sumo.monitor.events import Event, EventType, collision_message
 from ctxdrive_sumo.monitor.geometry import box_corners_one, box_polygon_overlap, boxes_overlap
 from ctxdrive_sumo.monitor.lane_index import BoxGrid
+from ctxdrive_sumo.sim.events import is_static_prop
 from ctxdrive_sumo.sim.snapshot import ActorKind, Actors, EgoState, WorldSnapshot
 
 
@@ -128,10 +131,14 @@ class Collision(Criterion):
         ego, actors = snap.ego, snap.actors
         found = []
         for i in actor_contacts(ego, actors):
+            if is_static_prop(actors.ids[i]):
+                found.append((EventType.COLLISION_LAYOUT, actors.ids[i], actors.type_ids[i], True))
+                continue
             kind = ActorKind(actors.boxes[i][9])
             etype = EventType.COLLISION_PEDESTRIAN if kind == ActorKind.PEDESTRIAN else EventType.COLLISION_VEHICLE
             found.append((etype, actors.ids[i], actors.type_ids[i], False))
-        found.sort(key=lambda c: c[0] != EventType.COLLISION_PEDESTRIAN)  # stable: nearest first within a kind
+        order = (EventType.COLLISION_PEDESTRIAN, EventType.COLLISION_VEHICLE, EventType.COLLISION_LAYOUT)
+        found.sort(key=lambda c: order.index(c[0]))  # stable: nearest first within a kind
         for i in self.obstacles.contacts(ego):
             ob = self.obstacles.obstacles[i]
             found.append((EventType.COLLISION_LAYOUT, ob.id, ob.type, True))
