@@ -103,3 +103,29 @@ def test_committed_events_files_are_the_generators(stem, tmp_path):
     committed = events_path_for(scenario.routes_path)
     assert (tmp_path / "x.events.json").read_bytes() == committed.read_bytes()
     assert len(json.loads(committed.read_text())["events"]) >= 10
+
+
+@pytest.mark.parametrize("cfg", ["town05_long", "town05_short", "town01_longest6", "town05_longest6",
+                                 "town06_longest6"])
+def test_no_leading_vehicle_where_the_route_changes_lanes(cfg):
+    """A FollowLeadingVehicle's leader keeps its lane: no route meets one on a stretch (10 m
+    behind to 75 m ahead of its trigger) where the route's plan changes lanes."""
+    from ctxdrive_sumo.events.spec import route_events
+    from ctxdrive_sumo.scenario import load_scenario
+    from ctxdrive_sumo.towns.events import EventPlacement, changes_lane
+    from ctxdrive_sumo.world.map import load_world
+    scenario = load_scenario(REPO / "scenarios" / f"{cfg}.sumocfg")
+    world = load_world(scenario.net_path)
+    plans = [plan_route(world, s) for s in scenario.read_routes()]
+    place, leaders = EventPlacement(), 0
+    for plan in plans:
+        for e in route_events(scenario.routes_path, world, [plan]).get(plan.route_id, ()):
+            if e.spec.type == "FollowLeadingVehicle":
+                leaders += 1
+                assert not changes_lane(world, plan, e.s_m - place.clear_behind_m, e.s_m + place.clear_ahead_m), \
+                    (plan.route_id, e.spec.event_id)
+    assert leaders >= 1
+    if cfg == "town05_long":  # the stretch of route 19 where a leader once braked across the lane change
+        route19 = next(p for p in plans if p.route_id == "19")
+        assert changes_lane(world, route19, 259.0 - place.clear_behind_m, 259.0 + place.clear_ahead_m)
+        assert not changes_lane(world, route19, 0.0, 50.0)  # and a stretch where it keeps its lane

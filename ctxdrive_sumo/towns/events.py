@@ -7,7 +7,10 @@ one event at each stop, chosen among the types the place allows:
   VehicleTurningRoute where the route turns, SignalJunctionCrossingRoute at a traffic light and
   NoSignalJunctionCrossingRoute elsewhere, where a crossing link exists (``events.spec``);
 * on a stretch with no junction for ``clear_ahead_m``: FollowLeadingVehicle, ControlLoss, and
-  DynamicObjectCrossing where the ego drives in the rightmost lane.
+  DynamicObjectCrossing where the ego drives in the rightmost lane.  FollowLeadingVehicle only
+  where the plan keeps its lane over that stretch: its leader keeps the lane it appears on, so
+  where the ego's plan changes lanes the braking car would be met beside or across a lane change
+  (a FollowLeadingVehicle that another route attaches across its own lane change is dropped too).
 
 The trigger is the plan point itself (position and lane direction), so it matches its route.
 Same route file, network and seed: the same file, byte for byte.
@@ -62,6 +65,15 @@ def _junction_event(world: WorldMap, plan: RoutePlan, k: int, rng) -> str | None
     return options[int(rng.integers(len(options)))] if options else None
 
 
+def changes_lane(world: WorldMap, plan: RoutePlan, s_from: float, s_to: float) -> bool:
+    """Whether the plan moves to another lane of the same edge between arc lengths ``s_from`` and
+    ``s_to`` (m)."""
+    lo, hi = (int(np.searchsorted(plan.s_m, s)) for s in (max(s_from, 0.0), s_to))
+    lanes = [world.lanes[lid] for lid in plan.lane_ids[lo:hi + 1]]
+    return any(a.edge_id == b.edge_id and a.index != b.index and not a.is_internal
+               for a, b in zip(lanes, lanes[1:]))
+
+
 def _route_events(world: WorldMap, plan: RoutePlan, seed: int, place: EventPlacement) -> list[EventSpec]:
     rng = np.random.default_rng([seed, zlib.crc32(plan.route_id.encode())])
     s, link_s = plan.s_m, [float(plan.s_m[int(i)]) for i in plan.link_start_index]
@@ -81,6 +93,9 @@ def _route_events(world: WorldMap, plan: RoutePlan, seed: int, place: EventPlace
             if clear and not world.lanes[plan.lane_ids[i]].is_internal:
                 types = STRAIGHT_TYPES if _rightmost(world, plan.lane_ids[i]) else STRAIGHT_TYPES[::2]
                 kind = types[int(rng.integers(len(types)))]
+                if kind == "FollowLeadingVehicle" and changes_lane(world, plan, pos - place.clear_behind_m,
+                                                                    pos + place.clear_ahead_m):
+                    kind = types[1]  # the same draws as elsewhere: the other events stay where they are
         if kind is not None:
             i = int(np.searchsorted(s, trigger_s))
             x, y, z = (round(float(v), 2) for v in plan.xyz[i])
@@ -94,12 +109,17 @@ def _route_events(world: WorldMap, plan: RoutePlan, seed: int, place: EventPlace
 
 def generate(world: WorldMap, plans, seed: int, place: EventPlacement = EventPlacement()) -> list[EventSpec]:
     """Events for every plan (in route order), numbered ``e0000``...; only those that attach to
-    the route they were placed on are kept (a junction event whose crossing link is missing is not)."""
+    the route they were placed on are kept (a junction event whose crossing link is missing is not),
+    and no FollowLeadingVehicle that attaches to a route where that route changes lanes."""
     out = []
     for plan in plans:
         found = _route_events(world, plan, seed, place)
         attached = {(e.spec.x, e.spec.y, e.spec.type) for e in attach_events(plan, world, found)}
         out.extend(e for e in found if (e.x, e.y, e.type) in attached)
+    leaders = [e for e in out if e.type == "FollowLeadingVehicle"]
+    crossed = {(a.spec.x, a.spec.y) for plan in plans for a in attach_events(plan, world, leaders)
+               if changes_lane(world, plan, a.s_m - place.clear_behind_m, a.s_m + place.clear_ahead_m)}
+    out = [e for e in out if e.type != "FollowLeadingVehicle" or (e.x, e.y) not in crossed]
     return [EventSpec(event_id=f"e{n:04d}", type=e.type, x=e.x, y=e.y, z=e.z, yaw_deg=e.yaw_deg)
             for n, e in enumerate(out)]
 
