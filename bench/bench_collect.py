@@ -63,17 +63,11 @@ class _RouteTimer(Callback):
 
 def run_eval(cfg: Path, route_id: str, out: Path) -> _RouteTimer:
     from ctxdrive_sumo.agents.expert import ExpertAgent
-    from ctxdrive_sumo.cli.evaluate import parse_options
+    from ctxdrive_sumo.cli.evaluate import load_runset, parse_options
     from ctxdrive_sumo.evaluation import evaluate
-    from ctxdrive_sumo.routes import plan_route
-    from ctxdrive_sumo.scenario import load_scenario
-    from ctxdrive_sumo.world.map import load_world
     opts = parse_options([str(cfg), "--route-ids", route_id, "--out", str(out), "-q"])
-    scenario = load_scenario(cfg)
-    world = load_world(scenario.net_path, scenario.additional_files)
-    plans = [plan_route(world, s) for s in scenario.read_routes() if s.route_id == route_id]
     timer = _RouteTimer()
-    evaluate(opts, scenario, world, plans, ExpertAgent(), out, extra_callbacks=[timer])
+    evaluate(opts, load_runset(opts), ExpertAgent(), out, extra_callbacks=[timer])
     return timer
 
 

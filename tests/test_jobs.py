@@ -60,16 +60,10 @@ class StopAfterFirstRoute(Callback):
 def evaluate_with(callback: Callback, argv: list[str]) -> None:
     """sumo-eval's run with one more callback (what the CLI does, less its error handling)."""
     from ctxdrive_sumo.agents.loader import create_agent
-    from ctxdrive_sumo.cli.evaluate import parse_options, select_routes
+    from ctxdrive_sumo.cli.evaluate import load_runset, parse_options
     from ctxdrive_sumo.evaluation import evaluate
-    from ctxdrive_sumo.routes import plan_route
-    from ctxdrive_sumo.scenario import load_scenario
-    from ctxdrive_sumo.world.map import load_world
     opts = parse_options(argv)
-    scenario = load_scenario(opts.scenario)
-    world = load_world(scenario.net_path, scenario.additional_files)
-    plans = [plan_route(world, s) for s in select_routes(scenario.read_routes(), opts.route_ids, opts.scenario)]
-    evaluate(opts, scenario, world, plans, create_agent(opts.agent), opts.out, extra_callbacks=[callback])
+    evaluate(opts, load_runset(opts), create_agent(opts.agent), opts.out, extra_callbacks=[callback])
 
 
 @pytest.mark.parametrize("value", ["0", "-1", str(MAX_WORKERS_PER_CORE * usable_cores() + 1)])

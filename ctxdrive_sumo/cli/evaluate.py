@@ -123,7 +123,7 @@ def select_routes(specs, route_ids, source: Path):
     return [by_id[r] for r in route_ids]
 
 
-def check_routes(scenario, world, specs, out=sys.stdout, events=()) -> int:
+def check_routes(scenario, world, specs, out=None, events=()) -> int:
     """Plan every route and print its summary (with its length against its key-point polyline)
     and the hazard ``events`` (EventSpecs) attached to it; returns 0, or 2 when any route has a
     problem (it cannot be planned, or it has a detour)."""
@@ -131,6 +131,7 @@ def check_routes(scenario, world, specs, out=sys.stdout, events=()) -> int:
     from ctxdrive_sumo.events.spec import attach_events
     from ctxdrive_sumo.routes import plan_route
     from ctxdrive_sumo.routes.summary import summarize
+    out = out or sys.stdout  # looked up at the call: a redirected stdout (tests, callers) is honoured
     out.write(f"{scenario.cfg_path.name}: {len(specs)} route(s) in {scenario.routes_path.name}\n")
     out.write(f"{'route':>8} {'length_m':>9} {'keypts':>6} {'kp_len_m':>9} {'ratio':>5} {'junct':>5} "
               f"{'lights':>6} {'stops':>5} {'left':>4} {'right':>5} {'lanechg':>7}  problem\n")
@@ -177,29 +178,37 @@ def load_inputs(opts: EvalOptions):
     return scenario.name, scenario.cfg_path, [ScenarioRoutes(scenario, tuple(specs))], False
 
 
-def run(opts: EvalOptions) -> int:
-    from ctxdrive_sumo.paths import writable_dir
+def load_runset(opts: EvalOptions, inputs=None, worlds=None):
+    """The :class:`~ctxdrive_sumo.suite.RunSet` of the command line: every route planned, so a bad
+    route fails before anything runs (``inputs`` and ``worlds``: :func:`load_inputs`'s, if loaded)."""
     from ctxdrive_sumo.routes import plan_route
     from ctxdrive_sumo.suite import RunPart, RunSet
+    from ctxdrive_sumo.world.map import load_world
+    name, path, parts, suite = inputs or load_inputs(opts)
+    worlds = worlds or [load_world(p.scenario.net_path, p.scenario.additional_files) for p in parts]
+    return RunSet(name, path, tuple(RunPart(p.scenario, world, tuple(plan_route(world, s) for s in p.specs))
+                                    for p, world in zip(parts, worlds)), suite=suite)
+
+
+def run(opts: EvalOptions) -> int:
+    from ctxdrive_sumo.paths import writable_dir
     from ctxdrive_sumo.world.map import load_world
 
     if opts.gui and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
         raise UserError("--gui needs a display: set DISPLAY, or run under xvfb-run")
-    name, path, inputs, suite = load_inputs(opts)
-    worlds = [load_world(p.scenario.net_path, p.scenario.additional_files) for p in inputs]
+    inputs = load_inputs(opts)
+    worlds = [load_world(p.scenario.net_path, p.scenario.additional_files) for p in inputs[2]]
     if opts.check:
         from ctxdrive_sumo.events.spec import scenario_events
         codes = [check_routes(p.scenario, world, list(p.specs),
                               events=() if opts.no_events else scenario_events(p.scenario.routes_path))
-                 for p, world in zip(inputs, worlds)]
+                 for p, world in zip(inputs[2], worlds)]
         return max(codes)
-    # a bad route fails before anything runs
-    runset = RunSet(name, path, tuple(RunPart(p.scenario, world, tuple(plan_route(world, s) for s in p.specs))
-                                      for p, world in zip(inputs, worlds)), suite=suite)
+    runset = load_runset(opts, inputs, worlds)
     if opts.sweep:
         return _run_sweep(opts, runset)
     # and so does a bad --out; the folder itself is made by the report writer, once every input is checked
-    out_dir = writable_dir(opts.out or default_out_dir(name), "--out", keep=False)
+    out_dir = writable_dir(opts.out or default_out_dir(runset.name), "--out", keep=False)
     return 0 if _evaluate_one(opts, runset, out_dir) is not None else 1
 
 
