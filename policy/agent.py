@@ -8,6 +8,9 @@ renders what the network was trained on), runs the network at batch 1 under
 the evaluator's PID law (:class:`~ctxdrive_sumo.control.pid.WaypointController`). Between runs
 it keeps the last prediction fixed in the world and re-expresses it in the current ego frame
 (the ego pose comes from the observation's target point in both frames and the compass).
+After a long standstill it creeps forward (:mod:`ctxdrive_policy.unblock`, TransFuser's stuck
+detector); ``"unblock": {"stuck_s": 0}`` in the JSON turns that off, other keys of
+:class:`~ctxdrive_policy.unblock.UnblockConfig` tune it.
 """
 
 from __future__ import annotations
@@ -26,6 +29,7 @@ from ctxdrive_sumo.errors import AgentError, UserError
 from ctxdrive_sumo.sensors.config import SensorConfig
 from ctxdrive_policy.checkpoint import load_checkpoint
 from ctxdrive_policy.train import default_threads
+from ctxdrive_policy.unblock import Unblocker, UnblockConfig, bev_clear_ahead
 
 
 def _ego_pose(obs: Observation) -> tuple[np.ndarray, float]:
@@ -53,6 +57,10 @@ class PolicyAgent(Agent):
             ckpt_path = path
         self.every_k_ticks = int(opts.pop("every_k_ticks", 1))
         device = opts.pop("device", None)
+        try:
+            self.unblocker = Unblocker(UnblockConfig(**opts.pop("unblock", {})))
+        except (TypeError, ValueError) as exc:
+            raise AgentError(f"{path}: bad \"unblock\" ({exc})") from None
         if opts or self.every_k_ticks < 1:
             raise AgentError(f"{path}: unknown keys {sorted(opts)} or every_k_ticks < 1")
         try:
@@ -81,6 +89,7 @@ class PolicyAgent(Agent):
 
     def set_route(self, route) -> None:
         self.pid.reset()
+        self.unblocker.reset()
         self._world_wps = None
 
     def predict(self, obs: Observation) -> np.ndarray:
@@ -103,4 +112,11 @@ class PolicyAgent(Agent):
             self._world_wps = origin + wps @ rot.T
         else:
             wps = (self._world_wps - origin) @ rot
-        return self.pid.step(wps, obs.speed_mps)
+        bev = obs.sensors.get("bev")
+        clear = None if bev is None else bev_clear_ahead(bev, self.checkpoint.sensor_config.bev, self.unblocker.cfg)
+        forced = self.unblocker.step(obs.speed_mps, clear)
+        if forced is not None and float(np.linalg.norm(wps[1])) < 1.0:
+            # a standing network's waypoints carry no direction: creep toward the route's target point
+            heading = obs.target_point / max(float(np.linalg.norm(obs.target_point)), 1e-6)
+            wps = np.outer((0.75, 1.5), heading)
+        return self.pid.step(wps, obs.speed_mps, desired_speed_mps=forced)

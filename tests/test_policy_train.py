@@ -117,3 +117,38 @@ def test_tiny_checkpoint_drives_a_route_through_sumo_eval(bev_run, straight_net,
                           "-q"]) == 2
     errors = capsys.readouterr().err.strip().splitlines()
     assert len(errors) == 2 and "not found" in errors[0] and "not a readable checkpoint" in errors[1], errors
+
+
+STANDSTILL_AGENT = """import numpy as np
+from ctxdrive_policy.agent import PolicyAgent
+
+class Standstill(PolicyAgent):
+    '''A network that never predicts moving (the inertia problem at its worst).'''
+    def predict(self, obs):
+        return np.zeros((4, 2))
+"""
+
+
+def test_unblock_creeps_a_standing_network_forward_but_not_into_a_car(bev_run, straight_net, tmp_path):
+    agent = tmp_path / "standstill.py"
+    agent.write_text(STANDSTILL_AGENT)
+    agent_cfg = tmp_path / "agent.json"
+    agent_cfg.write_text(json.dumps({"checkpoint": str(bev_run / "straight" / "best.pt"), "every_k_ticks": 5,
+                                     "unblock": {"stuck_s": 2.0}}))
+    parked = ('<vType id="car" length="4.5" width="1.8"/>\n<vehicle id="parked" type="car" depart="0" '
+              'departPos="45" departLane="1"><route edges="WE"/><stop lane="WE_1" endPos="45" duration="1000"/>'
+              '</vehicle>')
+    routes = {"p": [(20, LANE_Y, 0), (60, LANE_Y, 0)]}
+    results = {}
+    for name, traffic in (("free", None), ("parked", parked)):
+        (tmp_path / name).mkdir()
+        cfg = nets.write_scenario(tmp_path / name, name, straight_net, routes, traffic=traffic)
+        assert sumo_eval([str(cfg), "--agent", f"{agent}:Standstill", "--checkpoint", str(agent_cfg),
+                          "--out", str(tmp_path / f"run_{name}"), "-q", "--no-events"]) == 0
+        (results[name],) = read_routes_csv(tmp_path / f"run_{name}" / "routes.csv")
+    driven_m = {n: float(r["route_completion"]) / 100 * float(r["route_length_m"]) for n, r in results.items()}
+    # the route's 37 s timeout ends both runs; a network standing still alone would drive 0 m
+    assert driven_m["free"] > 15.0 and float(results["free"]["driving_score"]) > 35.0, results["free"]
+    # the parked car's rear is at 40.5 m: creeping stops while it is in the 8 m safety box ahead
+    assert int(results["parked"]["collisions_vehicle"]) == 0, results["parked"]
+    assert 5.0 < driven_m["parked"] < 40.5 - 20.0 - 2.25 - 4.0 < driven_m["free"]
