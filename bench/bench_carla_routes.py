@@ -1,6 +1,7 @@
 """The expert on real CARLA maps: Leaderboard devtest routes and dense Leaderboard-style routes.
 
     python bench/bench_carla_routes.py [--work /tmp/bench_carla_routes] [--dense 5] [--length-m 1000]
+        [--towns Town06] [--sets devtest] [--route-ids 3]
 
 Imports CARLA's Town01, Town04 and Town06 from ../shared/carla with ``sumo-scenario
 import-map`` (the Leaderboard's background traffic), imports the devtest routes of those
@@ -9,6 +10,9 @@ public files are made (``routes/synth.py``: a key point every 20-30 m, points in
 junctions, pairs at one place; written in the CARLA frame and imported), drives the expert
 over all of them with ``sumo-eval`` and prints every route's status, RC and DS, the cause
 of every failure (its infractions), and the share of routes completed (target: >= 90 %).
+``--towns``, ``--sets`` and ``--route-ids`` drive a part of it (one failing route alone). A town
+already imported into ``--work`` is imported again when its sumocfg's gridlock rules differ from
+the importer's.
 """
 
 from __future__ import annotations
@@ -23,6 +27,20 @@ REPO = Path(__file__).resolve().parents[1]
 CARLA = REPO.parent / "shared" / "carla"
 
 
+def _is_current(cfg: Path) -> bool:
+    """Whether the imported town's sumocfg exists and has the importer's gridlock rules."""
+    from ctxdrive_sumo.carla_import import (
+        IMPORT_IGNORE_JUNCTION_BLOCKER_S,
+        IMPORT_TIME_TO_TELEPORT_S,
+    )
+
+    if not cfg.exists():
+        return False
+    text = cfg.read_text(encoding="utf-8")
+    return (f'<time-to-teleport value="{IMPORT_TIME_TO_TELEPORT_S}"/>' in text
+            and f'<ignore-junction-blocker value="{IMPORT_IGNORE_JUNCTION_BLOCKER_S}"/>' in text)
+
+
 def _prepare(work: Path, town: str, dense: int, length_m: float, seed: int) -> list[tuple[str, Path]]:
     """Import the town and its route files: [(set name, routes file)]."""
     from ctxdrive_sumo.carla_import import import_map, import_routes
@@ -31,7 +49,7 @@ def _prepare(work: Path, town: str, dense: int, length_m: float, seed: int) -> l
     from ctxdrive_sumo.world.map import load_world
 
     folder = work / town
-    if not (folder / f"{town}.sumocfg").exists():
+    if not _is_current(folder / f"{town}.sumocfg"):
         import_map(CARLA / f"{town}.xodr", folder)
     net = folder / f"{town}.net.xml"
     sets = []
@@ -48,10 +66,14 @@ def _prepare(work: Path, town: str, dense: int, length_m: float, seed: int) -> l
     return sets
 
 
-def _drive(cfg: Path, routes: Path, out: Path) -> tuple[list[dict], list[dict]]:
+def _drive(cfg: Path, routes: Path, out: Path, route_ids: str | None) -> tuple[list[dict], list[dict]]:
+    import shutil
+
     from ctxdrive_sumo.cli.evaluate import main as sumo_eval
 
-    rc = sumo_eval([str(cfg), "--routes", str(routes), "--out", str(out), "-q"])
+    shutil.rmtree(out, ignore_errors=True)  # a fresh run folder: sumo-eval refuses to overwrite one
+    rc = sumo_eval([str(cfg), "--routes", str(routes), "--out", str(out), "-q",
+                    *(["--route-ids", route_ids] if route_ids else [])])
     if rc not in (0, 1):
         raise SystemExit(f"sumo-eval failed on {cfg} {routes} (exit {rc})")
     with open(out / "routes.csv", newline="") as f:
@@ -69,17 +91,25 @@ def main(argv=None) -> int:
     p.add_argument("--dense", type=int, default=5, help="dense routes per town (Town01, Town04)")
     p.add_argument("--length-m", type=float, default=1000.0)
     p.add_argument("--seed", type=int, default=7)
+    p.add_argument("--towns", default="Town01,Town04,Town06", help="comma list (default: all three)")
+    p.add_argument("--sets", default="devtest,dense", help="comma list of route sets (default: both)")
+    p.add_argument("--route-ids", help="sumo-eval's --route-ids within each set driven (default: all)")
     a = p.parse_args(argv)
     if not (CARLA / "Town01.xodr").exists():
         print(f"{CARLA} is absent", file=sys.stderr)
         return 2
-    plan = {"Town01": a.dense, "Town04": a.dense, "Town06": 0}
+    towns, sets = a.towns.split(","), a.sets.split(",")
+    plan = {town: dense for town, dense in {"Town01": a.dense, "Town04": a.dense, "Town06": 0}.items()
+            if town in towns}
     total = done = 0
     print(f"{'town':7} {'set':8} {'route':>5} {'status':32} {'RC':>6} {'DS':>6} {'km':>5}  cause")
     for town, dense in plan.items():
-        for name, routes in _prepare(a.work, town, dense, a.length_m, a.seed):
+        for name, routes in _prepare(a.work, town, dense if "dense" in sets else 0, a.length_m, a.seed):
+            if name not in sets:
+                continue
             t0 = time.perf_counter()
-            rows, events = _drive(a.work / town / f"{town}.sumocfg", routes, a.work / f"run_{town}_{name}")
+            rows, events = _drive(a.work / town / f"{town}.sumocfg", routes, a.work / f"run_{town}_{name}",
+                                  a.route_ids)
             for r in rows:
                 total += 1
                 done += r["status"] == "Completed"

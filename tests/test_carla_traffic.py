@@ -6,6 +6,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import libsumo
+import numpy as np
 import pytest
 import sumolib
 
@@ -15,7 +16,9 @@ from ctxdrive_sumo.hooks import Callback, RouteStart, RunInfo
 from ctxdrive_sumo.monitor import Monitor, protocol_config
 from ctxdrive_sumo.monitor.events import EventType
 from ctxdrive_sumo.routes import plan_route
+from ctxdrive_sumo.routes.plan import RouteSpec
 from ctxdrive_sumo.routes.synth import dense_routes, write_carla_routes
+from ctxdrive_sumo.routes.xml import write_routes
 from ctxdrive_sumo.runner import EpisodeConfig, run_episode
 from ctxdrive_sumo.scenario import load_scenario, sumocfg_text
 from ctxdrive_sumo.sim.session import EGO_ID, EGO_ROUTE
@@ -103,3 +106,90 @@ def test_the_car_behind_sees_the_ego_through_junctions_and_never_hits_it(empty_t
     print(f"{len(internal)} ticks on internal lanes, off the plan's: {off}")
     assert len(internal) > 100 and all(b - a > 1 for a, b in zip(off, off[1:])), off
     assert follower.close_ticks > 100 and follower.seen_ticks == follower.close_ticks
+
+
+@pytest.fixture(scope="module")
+def empty_town06(tmp_path_factory):
+    """Imported Town06 (a highway town: five-lane roads, lights) with no background traffic."""
+    if not (CARLA / "Town06.xodr").exists():
+        pytest.skip("../shared/carla is absent")
+    folder = tmp_path_factory.mktemp("Town06")
+    net = convert_xodr(CARLA / "Town06.xodr", folder / "Town06.net.xml")
+    (folder / "none.rou.xml").write_text("<routes/>\n")
+    (folder / "Town06.sumocfg").write_text(sumocfg_text(net.name, ("none.rou.xml",)))
+    return folder, load_world(net)
+
+
+def _drive_town06(folder, world, keypoints, callbacks):
+    """The expert over a route through ``keypoints`` (SUMO frame) on the empty Town06: (record, plan)."""
+    write_routes(folder / "Town06.routes.xml", [RouteSpec("0", "Town06", np.array(keypoints, float), "")])
+    scenario = load_scenario(folder / "Town06.sumocfg")
+    plan = plan_route(world, scenario.read_routes()[0])
+    monitor = Monitor(world, plan, protocol_config("leaderboard-1.0"), scenario.step_length_s)
+    run = RunInfo(scenario.name, scenario.cfg_path, Path("."), "expert", 0, "leaderboard-1.0", ("0",), 1)
+    route = RouteStart(run, "0", 0, 0, plan, world, monitor.timeout_s)
+    outcome = run_episode(scenario, world, route, ExpertAgent(), monitor, None, callbacks, EpisodeConfig(), 0)
+    return outcome.record, plan
+
+
+class _Closer(Callback):
+    """At the first tick, a car on the lane to the ego's right, ``behind_m`` behind it at 13 m/s
+    (SUMO sees the ego as its leader only once SUMO maps the ego to that lane); records the ticks
+    at which the ego's front bumper is over that lane while the car is still behind it."""
+
+    def __init__(self, behind_m: float):
+        self.behind_m, self.early_ticks = behind_m, []
+
+    def on_step(self, step) -> None:
+        v, ego = libsumo.vehicle, step.snapshot.ego
+        if step.snapshot.tick == 0:
+            libsumo.route.add("closer_route", ["-50", "54"])
+            v.add("closer", "closer_route", departLane="2", departPos=str(ego.lane_pos - self.behind_m),
+                  departSpeed="13")
+            return
+        if "closer" in v.getIDList() and v.getRoadID("closer") == "-50" and ego.lane_id == "-50_2" \
+                and v.getLanePosition("closer") < ego.lane_pos:
+            self.early_ticks.append(step.snapshot.tick)
+
+
+def test_the_expert_waits_to_change_lanes_for_a_car_closing_in_on_the_target_lane(empty_town06):
+    """A change right at the route's start, into the lane of a car 35 m behind at 13 m/s: the
+    expert waits in its own lane until the car has passed, then changes (no contact)."""
+    folder, world = empty_town06
+    keypoints = [(432.5, 423.0, 0.0), (420.5, 426.5, 0.0), (387.5, 426.4, 0.0)]  # -50_3 -> -50_2, westward
+    closer = _Closer(35.0)
+    record, plan = _drive_town06(folder, world, keypoints, (closer,))
+    assert plan.lane_ids[0] == "-50_3" and plan.lane_ids[-1] == "-50_2"
+    assert record.status == "Completed"
+    assert not [e for e in record.events if e.type == EventType.COLLISION_VEHICLE]
+    assert not closer.early_ticks  # it never moved over into the car's lane ahead of the car
+
+
+class _RedLight(Callback):
+    """Holds light 763 red for the first ``hold_s`` seconds, then green for the ego's link; records
+    the ticks at which SUMO has the ego inside junction 763 while it is held red."""
+
+    def __init__(self, hold_s: float):
+        self.hold_s, self.entered_red = hold_s, []
+
+    def on_step(self, step) -> None:
+        t = step.snapshot.tick * step.snapshot.step_length_s
+        if step.snapshot.tick == 0:
+            libsumo.trafficlight.setRedYellowGreenState("763", "r" * 12)
+        elif abs(t - self.hold_s) < 1e-9:
+            libsumo.trafficlight.setRedYellowGreenState("763", "G" * 6 + "r" * 6)
+        if t < self.hold_s and step.snapshot.ego.lane_id.startswith(":763_"):
+            self.entered_red.append(step.snapshot.tick)
+
+
+def test_the_expert_stops_for_a_light_just_beyond_a_junction_that_only_continues_the_lanes(empty_town06):
+    """CARLA cuts roads into pieces joined by junctions without lights: on Town06 the stop line of
+    light 763 lies 0.6 m beyond such a junction (69.59); the expert stops for it on red."""
+    folder, world = empty_town06
+    keypoints = [(205.6, 399.3, 0.0), (228.1, 357.9, 0.0), (250.0, 357.9, 0.0)]  # -59_2 .. left turn .. -13_4
+    light = _RedLight(15.0)
+    record, plan = _drive_town06(folder, world, keypoints, (light,))
+    assert {"69.59", "763"} <= {lid[1:].rsplit("_", 2)[0] for lid in plan.lane_ids if lid.startswith(":")}
+    assert record.status == "Completed"
+    assert not [e for e in record.events if e.type == EventType.RED_LIGHT]
+    assert not light.entered_red

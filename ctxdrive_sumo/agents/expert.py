@@ -17,7 +17,14 @@ careful human:
   see an externally moved ego coming;
 * vehicles and pedestrians: forecasts every nearby actor at constant velocity over
   ``hazard_horizon_s`` and brakes before the point where a forecast box would enter the
-  ego's swept corridor along the route; follows a leader with a kinematic gap law.
+  ego's swept corridor along the route; follows a leader with a kinematic gap law. A vehicle
+  coming from behind (its front behind the ego's rear, heading the ego's way) in the ego's
+  path, or in the target lane while the ego changes lanes, is left to brake itself: braking
+  for it never avoids it, and stopping half-way through a change blocks both lanes;
+* lane changes: waits at the start of a planned change while a vehicle is beside the ego in
+  the target lane or closes in there; a change counts as begun, and is driven through, only
+  once the ego's box reaches over its own lane's edge (a change reached while braking for
+  something else is checked again at the speed the ego then has).
 
 All positions: world frame (SUMO network, metres); arc lengths ``s`` along the dense plan.
 """
@@ -149,6 +156,8 @@ class ExpertAgent(Agent):
         starts = np.flatnonzero(change & ~np.r_[False, change[:-1]])
         ends = np.flatnonzero(change & ~np.r_[change[1:], False])
         self._changes = [(float(plan.s_m[a]), float(plan.s_m[b]), plan.lane_ids[a]) for a, b in zip(starts, ends)]
+        self._changing = change.tolist()
+        self._change_geom = [self._change_frame(plan, world, a) for a in starts]
         self._change_s = [s0 for s0, _, _ in self._changes]
         self._x_list, self._y_list = self._xy[:, 0].tolist(), self._xy[:, 1].tolist()
         self._yaw_list = np.unwrap(plan.yaw).tolist()
@@ -258,7 +267,8 @@ class ExpertAgent(Agent):
                         self._stop_timer = 0.0
                         continue
                 return self._stop_speed(dist)
-            return math.inf  # the next junction is free of lights and signs
+            # no light or sign here; CARLA's roads are cut into pieces joined by junctions that only
+            # continue the lanes, so a light may stand a metre beyond one: look on, up to 80 m
         return math.inf
 
     def _foe_links(self, world, link) -> list:
@@ -319,9 +329,13 @@ class ExpertAgent(Agent):
 
     def _lane_change_speed(self, snap: WorldSnapshot, s_ego: float, s_front: float, v: float):
         """Wait before a planned lane change while a vehicle is beside the ego in the target lane,
-        or closes in on it from behind there within ``lane_change_gap_s``; once begun, a change
-        is driven through (stopping half-way would block both lanes)."""
-        j = bisect.bisect_right(self._change_s, s_front + 0.5)  # the next change not yet begun
+        or closes in on it from behind there within ``lane_change_gap_s``; once begun (the ego's
+        box over its own lane's edge), a change is driven through (stopping half-way would block
+        both lanes).  Until then the ego may be past the change's start (it slowed there for
+        something else): it then holds where it is, still in its own lane."""
+        j = bisect.bisect_right(self._change_s, s_ego)  # the next change whose start is ahead of the centre
+        if j > 0 and s_ego < self._changes[j - 1][1] and not self._change_begun(snap.ego, j - 1):
+            j -= 1  # the centre is past its start, the box still in its own lane
         key = ("lane_change", j)  # a change already begun is finished, never halted half-way
         if j == len(self._changes) or key in self._given_up or self._changes[j][0] - s_front > 40.0:
             return math.inf, None
@@ -347,6 +361,25 @@ class ExpertAgent(Agent):
                 return self._stop_speed(s0 - s_front), key
         return math.inf, None
 
+    @staticmethod
+    def _change_frame(plan, world, a: int) -> tuple[float, float, float, float, float, float]:
+        """Where lane change starting at plan point ``a`` leaves its lane: (x, y, cos, sin of the old
+        lane's heading there, +1 left / -1 right, half the old lane's width m); world frame."""
+        back = max(a - 1, 0)
+        yaw = float(plan.yaw[back])
+        side = 1.0 if plan.options[a] == RoadOption.CHANGELANELEFT else -1.0
+        half = 0.5 * world.lanes[plan.lane_ids[back]].width_m
+        return float(plan.xyz[a, 0]), float(plan.xyz[a, 1]), math.cos(yaw), math.sin(yaw), side, half
+
+    def _change_begun(self, ego, j: int) -> bool:
+        """Whether the ego's box (centre, yaw: world frame) reaches over the edge of the lane that
+        change ``j`` leaves, toward the target lane (the old lane taken as straight near the start)."""
+        x, y, c, s, side, half = self._change_geom[j]
+        toward = side * ((ego.y - y) * c - (ego.x - x) * s)
+        rel = ego.yaw - math.atan2(s, c)
+        reach = 0.5 * ego.width * abs(math.cos(rel)) + 0.5 * ego.length * abs(math.sin(rel))
+        return toward + reach > half
+
     def _actor_speed(self, snap: WorldSnapshot, s_ego: float, s_front: float, v: float) -> float:
         """Speed limit from actors forecast into the ego's corridor along the route."""
         cfg, actors, ego = self.config, snap.actors, snap.ego
@@ -364,12 +397,18 @@ class ExpertAgent(Agent):
         x_lo, x_hi, y_lo, y_hi = min(xs) - 12.0, max(xs) + 12.0, min(ys) - 12.0, max(ys) + 12.0  # coarse box
         horizon, n_times = cfg.hazard_horizon_s, math.ceil((cfg.hazard_horizon_s + 1e-9) / cfg.hazard_step_s)
         half_ego = 0.5 * ego.width
+        ex, ey = math.cos(ego.yaw), math.sin(ego.yaw)
+        rear, changing = -0.5 * ego.length, self._changing[i0]
         limit = ped_s = math.inf  # ped_s: nearest pedestrian (forecast) near the corridor ahead
         for x, y, yaw, length, width, _, _, radius, speed, kind in actors.boxes:
             if not (x_lo < x < x_hi and y_lo < y < y_hi):
                 continue
             is_ped = kind == _PEDESTRIAN
             hx, hy = math.cos(yaw), math.sin(yaw)
+            if not is_ped and hx * ex + hy * ey > 0.7 and (x - ego.x) * ex + (y - ego.y) * ey + 0.5 * length < rear:
+                lateral = abs((y - ego.y) * ex - (x - ego.x) * ey)
+                if changing or lateral < half_ego + 0.5 * width + cfg.lateral_margin_m:
+                    continue  # coming from behind in the ego's path or its target lane: it must brake
             poly = poly or Polyline(xs, ys, self._s_list[i0:i1:step])
             # exact skip: no forecast point (all within half the travel of its midpoint) comes near the corridor
             travel = speed * horizon
