@@ -43,10 +43,10 @@ class Profile:
     settles the weights. Batch 16 gives more steps per epoch on a small data set. Every training
     sample is re-rendered from a perturbed pose with probability 0.5 (sumo-train's default: the
     loader's exact perturbation, lateral +-1 m, yaw +-10 deg), which shows the network recoveries.
-    In closed loop the full profile runs the network every 5th tick (4 Hz, twice the 2 Hz of its
+    In closed loop the full profile runs the network every 10th tick (2 Hz, the rate of its
     training frames; the waypoints stay fixed in the world in between): one batch-1 forward takes
-    100-250 ms on the 2-core machine, so running it every tick would make the closed loop alone
-    longer than the 2 h budget.
+    0.1-1 s on the shared 2-core machine, so running it every tick would make the closed loop
+    alone longer than the 2 h budget.
     """
 
     train_suffix: str  # training scenarios: <town>_train_<suffix>.sumocfg
@@ -68,7 +68,7 @@ PROFILES = {
     "smoke": Profile("tiny", ("0",), ("5",), ("5",), epochs=1, lr_step_epochs=1, every_k_ticks=10),  # minutes
     "quick": Profile("tiny", _ids(4), ("1", "5"), ("1", "5"), epochs=3, lr_step_epochs=2, every_k_ticks=2),
     "full": Profile("tiny", _ids(12), ("0", "1", "3", "5", "7", "9"), _ids(12), epochs=4, lr_step_epochs=3,
-                    every_k_ticks=5),
+                    every_k_ticks=10),
 }
 
 
