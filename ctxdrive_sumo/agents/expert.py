@@ -363,7 +363,7 @@ class ExpertAgent(Agent):
 
     @staticmethod
     def _change_frame(plan, world, a: int) -> tuple[float, float, float, float, float, float]:
-        """Where lane change starting at plan point ``a`` leaves its lane: (x, y, cos, sin of the old
+        """Where the lane change starting at plan point ``a`` leaves its lane: (x, y, cos, sin of the old
         lane's heading there, +1 left / -1 right, half the old lane's width m); world frame."""
         back = max(a - 1, 0)
         yaw = float(plan.yaw[back])
