@@ -85,6 +85,14 @@ def test_a_bad_sumocfg_or_route_id_exits_2_naming_the_suite_line(two_towns, caps
     assert err.count("\n") == 0 and err.startswith(f"sumo-eval: error: {path}:{line}: ") and problem in err
 
 
+def test_sumo_scenario_check_takes_a_suite_as_sumo_eval_does(two_towns, capsys):
+    from ctxdrive_sumo.cli.scenario_tool import main as sumo_scenario
+    assert main([str(two_towns), "--check"]) == 0
+    by_eval = capsys.readouterr().out
+    assert sumo_scenario(["check", str(two_towns)]) == 0
+    assert capsys.readouterr().out == by_eval and "cross.sumocfg" in by_eval and "lane.sumocfg" in by_eval
+
+
 def test_suite_options_that_do_not_fit_exit_2(two_towns, capsys):
     assert main([str(two_towns), "--route-ids", "8", "--check"]) == 2  # left out by the suite line
     assert f"{two_towns}: unknown route id(s) 8" in capsys.readouterr().err

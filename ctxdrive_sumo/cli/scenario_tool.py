@@ -9,8 +9,8 @@ Subcommands (one function each, so others can be added beside them):
   traffic and a sumocfg (see ``ctxdrive_sumo/carla_import.py``).
 - ``import-routes routes.xml --net X.net.xml --out X.routes.xml``: a Leaderboard route file
   in the CARLA frame -> our sidecar in the SUMO frame.
-- ``check SCENARIO.sumocfg``: plan and describe every route without driving it
-  (the same as ``sumo-eval --check``).
+- ``check SCENARIO``: plan and describe every route of a sumocfg or a suite without driving
+  it (``sumo-eval SCENARIO --check``).
 """
 
 from __future__ import annotations
@@ -83,15 +83,9 @@ def cmd_import_routes(args: argparse.Namespace) -> int:
 
 
 def cmd_check(args: argparse.Namespace) -> int:
-    """Plan and describe every route of a scenario (length, junctions, turns, lane changes, problems)."""
-    from ctxdrive_sumo.cli.evaluate import check_routes
-    from ctxdrive_sumo.scenario import load_scenario
-    from ctxdrive_sumo.world.map import load_world
-
-    scenario = load_scenario(args.scenario, args.routes)
-    world = load_world(scenario.net_path, scenario.additional_files)
-    from ctxdrive_sumo.events.spec import scenario_events
-    return check_routes(scenario, world, scenario.read_routes(), events=scenario_events(scenario.routes_path))
+    """``sumo-eval SCENARIO --check``: plan and describe every route of a sumocfg or a suite."""
+    from ctxdrive_sumo.cli.evaluate import parse_options, run
+    return run(parse_options([args.scenario, "--check", *(["--routes", args.routes] if args.routes else [])]))
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -122,7 +116,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--town", help="keep only the routes of this town (e.g. Town01)")
     p.set_defaults(func=cmd_import_routes)
     p = sub.add_parser("check", help="plan and describe a scenario's routes without driving them")
-    p.add_argument("scenario")
+    p.add_argument("scenario", help="a sumocfg or a .suite")
     p.add_argument("--routes", help="ego route file instead of the sidecar")
     p.set_defaults(func=cmd_check)
     return parser
