@@ -20,8 +20,8 @@ from ctxdrive_sumo.events.report import EventsCsvWriter
 from ctxdrive_sumo.events.spec import route_events
 from ctxdrive_sumo.hooks import Callback, RouteStart, RunInfo
 from ctxdrive_sumo.monitor import Monitor, protocol_config
-from ctxdrive_sumo.runner import EpisodeConfig, RouteOutcome, drive_route, planned_jobs
-from ctxdrive_sumo.suite import RunPart, RunSet
+from ctxdrive_sumo.runner import EpisodeConfig, RouteOutcome, run_routes
+from ctxdrive_sumo.suite import RunSet
 
 
 def _agent_label(spec: str) -> str:
@@ -106,33 +106,28 @@ def evaluate(opts, runset: RunSet, agent, out_dir: Path, extra_callbacks: Sequen
 
 def _evaluate_here(runset: RunSet, agent, run: RunInfo, runs: dict[str, RunInfo], protocol, sensor_names,
                    config: EpisodeConfig, callbacks: Sequence[Callback], done) -> list:
-    """The routes driven one after another in this process, each on its part's scenario and world
-    (:func:`~ctxdrive_sumo.runner.drive_route`), between the run's ``on_run_start`` and
-    ``on_run_end``; returns the new records."""
+    """The routes driven one after another in this process, each on its part's scenario and world;
+    returns the new records."""
     # An agent trained on another rig or resolution names it (Agent.sensor_config); else the defaults.
     sensor_config = getattr(agent, "sensor_config", lambda: None)() if sensor_names else None
+    part_of_route = {plan.route_id: k for k, part in enumerate(runset.parts) for plan in part.plans}
     suites: dict[int, object] = {}  # part index -> its SensorSuite, made when a route first needs it
 
-    def sensors(k: int, part: RunPart):
+    def part_of(plan):
+        k = part_of_route[plan.route_id]
+        part = runset.parts[k]
         if sensor_names and k not in suites:
             from ctxdrive_sumo.sensors.suite import SensorSuite
             suites[k] = SensorSuite(part.world, sensor_names, sensor_config)
-        return suites.get(k)
+        return runs[plan.route_id], part.scenario, part.world, suites.get(k)
 
-    index_of = {plan.route_id: k for k, part in enumerate(runset.parts) for plan in part.plans}
-    records = []
-    for cb in callbacks:
-        cb.on_run_start(run)
-    for plan, rep, index in planned_jobs(run, runset.plans, done):
-        k = index_of[plan.route_id]
-        part = runset.parts[k]
-        monitor = Monitor(part.world, plan, protocol, part.scenario.step_length_s)
-        _, record = drive_route(runs[plan.route_id], part.scenario, part.world, plan, rep, index, agent, monitor,
-                                sensors(k, part), callbacks, config, finalize_record)
-        records.append(record)
-    for cb in callbacks:
-        cb.on_run_end(run, records)
-    return records
+    def make_monitor(world, plan):
+        return Monitor(world, plan, protocol, runset.parts[part_of_route[plan.route_id]].scenario.step_length_s)
+
+    first = runset.parts[0]
+    return run_routes(run, first.scenario, first.world, runset.plans, agent, make_monitor=make_monitor,
+                      make_sensors=None, callbacks=callbacks, config=config, done=done,
+                      finalize=finalize_record, part_of=part_of)
 
 
 class _Collected(Callback):

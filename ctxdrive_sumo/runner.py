@@ -192,18 +192,25 @@ def run_routes(run: RunInfo, scenario: Scenario, world: WorldMap, plans: Sequenc
                make_monitor: Callable[[WorldMap, RoutePlan], object],  # -> a Monitor (has .timeout_s)
                make_sensors: Callable[[WorldMap], object] | None, callbacks: Sequence[Callback],
                config: EpisodeConfig, done: set[tuple[str, int]] = frozenset(),
-               finalize: Callable[[RouteStart, RouteOutcome], object] = lambda r, o: o.record) -> list:
+               finalize: Callable[[RouteStart, RouteOutcome], object] = lambda r, o: o.record,
+               part_of: Callable[[RoutePlan], tuple[RunInfo, Scenario, WorldMap, object]] | None = None) -> list:
     """Run every (route, repetition) not in ``done``; returns the finished records in run order.
 
     ``finalize(route, outcome)`` turns an outcome into the record handed to ``on_route_end``
     (the CLI adds run-level columns there).  Repetition r runs with SUMO seed ``run.seed + r``.
+    ``part_of(plan)`` gives (RunInfo, scenario, world, sensor suite) for a route driven on another
+    sumocfg (a suite's); without it every route has ``run``, ``scenario``, ``world`` and
+    ``make_sensors(world)``.
     """
+    if part_of is None:
+        sensor_suite = make_sensors(world) if make_sensors is not None else None
+        part_of = lambda plan: (run, scenario, world, sensor_suite)  # noqa: E731
     records = []
-    sensor_suite = make_sensors(world) if make_sensors is not None else None
     _call(callbacks, "on_run_start", run)
     for plan, rep, index in planned_jobs(run, plans, done):
-        _, record = drive_route(run, scenario, world, plan, rep, index, agent, make_monitor(world, plan),
-                                sensor_suite, callbacks, config, finalize)
+        route_run, route_scenario, route_world, sensors = part_of(plan)
+        _, record = drive_route(route_run, route_scenario, route_world, plan, rep, index, agent,
+                                make_monitor(route_world, plan), sensors, callbacks, config, finalize)
         records.append(record)
     _call(callbacks, "on_run_end", run, records)
     return records
