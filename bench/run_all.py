@@ -1,7 +1,7 @@
 """Every benchmark of the project side by side, in one run, as one table of ratios.
 
     python bench/run_all.py                 # the short default: a few minutes on two cores
-    python bench/run_all.py --seconds 120 --rounds 3 --routes 0-3 --max-ticks 2000   # longer, steadier
+    python bench/run_all.py --seconds 120 --rounds 3 --routes 16-25 --max-ticks 2000   # longer, steadier
 
 Rows (each ratio measured in this one run; absolute figures are for the machine named above
 the table, whose load average is printed before and after):
@@ -11,9 +11,10 @@ the table, whose load average is printed before and after):
   on town05_long route 16;
 - collection / evaluation: ``bench_collect.run_eval`` and ``run_collect`` on one training route
   (one warm-up round, then ``--rounds`` alternating rounds), simulated seconds per wall second;
-- --workers 2 / --workers 1: ``sumo-eval`` on town05_short's ``--routes`` (each cut at
-  ``--max-ticks``), simulated seconds of all routes per wall second of the whole command
-  (process start-up and set-up included), the two alternating ``--rounds`` times;
+- --workers 2 / --workers 1: the wall time of the whole ``sumo-eval`` command (process start-up
+  and set-up included) on town05_long's ``--routes`` (each cut at ``--max-ticks``), the expert
+  with no sensors and with the BEV and three cameras (``bench/sensor_expert.py``), the two
+  alternating ``--rounds`` times (issue target: at most 0.6 on two cores);
 - policy forward times (where torch is installed): ``bench_policy.fake_batch`` through the tiny
   network on the CPU, batch 1 and batch 8 (the per-sample gain a batching inference server
   would have).
@@ -87,27 +88,33 @@ def collect_rows(tmp: Path, rounds: int) -> list[tuple[str, float, str]]:
              f"{rate['collect']:.1f}x / {rate['eval']:.1f}x real time (town01_train_tiny 1)")]
 
 
-def _eval_throughput(tmp: Path, name: str, routes: str, max_ticks: int, workers: int) -> float:
+def _eval_wall(tmp: Path, name: str, routes: str, max_ticks: int, workers: int, agent: str) -> tuple[float, float]:
+    """(wall s of the whole command, simulated s of all its routes)."""
     from ctxdrive_sumo.cli.evaluate import main
     out = tmp / name
-    args = [str(REPO / "scenarios" / "town05_short.sumocfg"), "--route-ids", routes, "--max-ticks", str(max_ticks),
-            "--out", str(out), "--workers", str(workers), "-q"]
+    args = [str(REPO / "scenarios" / "town05_long.sumocfg"), "--route-ids", routes, "--max-ticks", str(max_ticks),
+            "--out", str(out), "--workers", str(workers), "--agent", agent, "-q"]
     t0 = time.perf_counter()
     if main(args) != 0:
         raise RuntimeError(f"sumo-eval {' '.join(args)} failed")
     wall = time.perf_counter() - t0
     with (out / "routes.csv").open(newline="") as f:
-        return sum(float(row["sim_time_s"]) for row in csv.DictReader(f)) / wall
+        return wall, sum(float(row["sim_time_s"]) for row in csv.DictReader(f))
 
 
 def workers_rows(tmp: Path, routes: str, max_ticks: int, rounds: int) -> list[tuple[str, float, str]]:
-    rates = {1: [], 2: []}
-    for r in range(rounds):
-        for n in (1, 2):
-            rates[n].append(_eval_throughput(tmp, f"w{n}_{r}", routes, max_ticks, n))
-    one, two = statistics.mean(rates[1]), statistics.mean(rates[2])
-    return [("--workers 2 / --workers 1", two / one,
-             f"{two:.1f}x / {one:.1f}x real time (town05_short {routes}, {max_ticks} ticks each, whole command)")]
+    rows = []
+    for label, agent in (("", "expert"), (", sensors on", str(REPO / "bench" / "sensor_expert.py") + ":SensorExpert")):
+        walls, sim = {1: 0.0, 2: 0.0}, {1: 0.0, 2: 0.0}
+        for r in range(rounds):
+            for n in (1, 2):
+                w, s = _eval_wall(tmp, f"w{n}_{r}{bool(label)}", routes, max_ticks, n, agent)
+                walls[n] += w
+                sim[n] += s
+        rows.append((f"--workers 2 / --workers 1, wall time{label}", walls[2] / walls[1],
+                     f"{walls[2] / rounds:.0f} s / {walls[1] / rounds:.0f} s, {sim[2] / walls[2]:.1f}x / "
+                     f"{sim[1] / walls[1]:.1f}x real time (town05_long {routes}, {max_ticks} ticks each)"))
+    return rows
 
 
 def policy_rows(repeats: int) -> list[tuple[str, float, str]]:
@@ -140,7 +147,7 @@ def main(argv=None) -> None:
     p.add_argument("--seconds", type=float, default=30.0, help="simulated seconds of the lock-step runs")
     p.add_argument("--chunk", type=int, default=200, help="ticks per lock-step turn")
     p.add_argument("--rounds", type=int, default=1, help="alternating rounds of the collection and workers rows")
-    p.add_argument("--routes", default="0-3", help="town05_short routes of the workers row")
+    p.add_argument("--routes", default="16-19", help="town05_long routes of the workers rows")
     p.add_argument("--max-ticks", type=int, default=600, help="ticks per route of the workers row")
     p.add_argument("--repeats", type=int, default=5, help="timed forward passes per batch size")
     a = p.parse_args(argv)

@@ -140,25 +140,56 @@ class _Collected(Callback):
         self.records.append(record)
 
 
+def _shared_model(opts, workers: int):
+    """The inference server of a model the job processes share, or None: started when the agent's
+    class offers one (``shared_model(config_path, workers)`` returns a model factory) and the jobs
+    run in local processes (a Ray cluster's nodes cannot reach a local socket)."""
+    from ctxdrive_sumo.agents.loader import load_agent_class
+    from ctxdrive_sumo.errors import AgentError
+    offer = getattr(load_agent_class(opts.agent), "shared_model", None)
+    if offer is None or getattr(opts, "ray", None) is not None:
+        return None
+    try:
+        factory = offer(opts.agent_config, workers)
+    except AgentError:
+        raise
+    except Exception as exc:
+        raise AgentError(f"agent {opts.agent!r} failed in shared_model: {type(exc).__name__}: {exc}") from None
+    if factory is None:
+        return None
+    from ctxdrive_sumo.inference import InferenceServer
+    return InferenceServer(factory)
+
+
 def _evaluate_parallel(opts, runset: RunSet, run: RunInfo, runs: dict[str, RunInfo], config, callbacks, done,
                        workers: int, writer) -> list:
     """The routes driven by ``workers`` job processes (jobs.py), or Ray actors with ``opts.ray``; the
     callbacks run here.  The agent is built in the job processes only: the first one set up tells
-    the report writer its sensors.  A suite's other sumocfgs go to the job processes as ``parts``."""
+    the report writer its sensors.  A suite's other sumocfgs go to the job processes as ``parts``;
+    a model the processes share is served from here (``_shared_model``)."""
     from ctxdrive_sumo.jobs import EvalJobSetup, run_routes_parallel, torch_threads
     first, others = runset.parts[0], runset.parts[1:]
+    server = _shared_model(opts, workers)
     setup = EvalJobSetup(scenario_cfg=first.scenario.cfg_path, routes_path=first.scenario.routes_path,
                          run=runs[first.plans[0].route_id], agent_spec=opts.agent, agent_config=opts.agent_config,
                          episode=config, video_dir=run.out_dir / "videos" if opts.video else None,
                          torch_threads=torch_threads(workers),
                          parts=tuple((runs[p.plans[0].route_id], p.scenario.routes_path,
-                                      tuple(plan.route_id for plan in p.plans)) for p in others))
+                                      tuple(plan.route_id for plan in p.plans)) for p in others),
+                         shared_model=server.address if server is not None else None)
     worlds = {plan.route_id: (runs[plan.route_id], part.world) for part in runset.parts for plan in part.plans}
     collected = _Collected()
 
     def on_ready(info: dict) -> None:
         writer.sensors = tuple(info["sensors"])
 
-    run_routes_parallel(run, first.world, runset.plans, setup, workers, [*callbacks, collected], done,
-                        on_ready=on_ready, ray_address=getattr(opts, "ray", None), parts=worlds)
+    try:
+        run_routes_parallel(run, first.world, runset.plans, setup, workers, [*callbacks, collected], done,
+                            on_ready=on_ready, ray_address=getattr(opts, "ray", None), parts=worlds)
+    finally:
+        if server is not None:
+            server.close()
+            if not opts.quiet and server.requests:
+                print(f"shared model: {server.requests} requests in {server.forwards} forwards "
+                      f"(mean batch {server.requests / max(1, server.forwards):.2f})", file=sys.stderr)
     return collected.records

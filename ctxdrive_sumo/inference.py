@@ -1,30 +1,50 @@
 """One model answering many job processes: requests batched within a few milliseconds.
 
 An :class:`InferenceServer` is one spawned process holding the model (built there by a picklable
-``factory``; on the GPU when the factory puts it there).  Each client (a job process) holds a
-:class:`RemoteModel`, called like the model: a dict of arrays with a leading batch axis in, a
-dict of arrays out.  The server blocks for the first request, then takes every further request
-that arrives within ``max_wait_ms`` (or until ``max_batch`` requests are in hand), concatenates
-them along the batch axis, runs the model once, and sends each client its own rows.  It ends
-when every client has closed its end.  The design, and what is not measured, is in
-docs/parallel.md ("GPU inference for many workers").
+``factory``; on the GPU when the factory puts it there), listening on a local socket.  A job
+process connects with :func:`connect` (its :class:`ServerAddress` travels in the job setup) and
+gets a :class:`RemoteModel`, called like the model: a dict of arrays with a leading batch axis
+in, a dict of arrays out.  The server blocks for the first request, then takes every further
+request that arrives within ``max_wait_ms`` (or until ``max_batch`` requests are in hand),
+concatenates them along the batch axis, runs the model once, and sends each client its own rows.
+Clients may come and go: a job process that dies takes only its connection with it, and the
+process that replaces it connects anew.  :meth:`InferenceServer.close` ends the server and
+returns how many requests it answered in how many forwards.
+
+A job process reaches its handle through :func:`process_model` (set before its agent is built,
+:func:`set_process_model`).  The design, and what is not measured, is in docs/parallel.md
+("GPU inference for many workers").
 """
 
 from __future__ import annotations
 
 import multiprocessing
+import queue
+import secrets
 import signal
+import tempfile
+import threading
 import time
-from multiprocessing.connection import wait
-from typing import Any, Callable, Mapping
+from dataclasses import dataclass
+from multiprocessing.connection import Client, Listener, wait
+from pathlib import Path
+from typing import Callable, Mapping
 
 import numpy as np
 
 Arrays = Mapping[str, np.ndarray]
 
 
+@dataclass(frozen=True)
+class ServerAddress:
+    """Where a server listens (a Unix socket path) and the key its clients prove they hold."""
+
+    path: str
+    authkey: bytes
+
+
 class RemoteModel:
-    """A client's handle on the server's model (picklable: hand it to a job process)."""
+    """A client's connection to the server's model."""
 
     def __init__(self, conn):
         self.conn = conn
@@ -39,11 +59,31 @@ class RemoteModel:
         self.conn.close()
 
 
-def _take(conn, requests: list, open_conns: list) -> None:
+def connect(address: ServerAddress) -> RemoteModel:
+    """A new client of the server at ``address``."""
+    return RemoteModel(Client(address.path, family="AF_UNIX", authkey=address.authkey))
+
+
+_PROCESS_MODEL: RemoteModel | None = None
+
+
+def set_process_model(remote: RemoteModel | None) -> None:
+    """Make ``remote`` this job process's shared model (called before the agent is built)."""
+    global _PROCESS_MODEL
+    _PROCESS_MODEL = remote
+
+
+def process_model() -> RemoteModel | None:
+    """The shared model of this job process, or None (the agent builds its own)."""
+    return _PROCESS_MODEL
+
+
+def _take(conn, requests: list, clients: list) -> None:
     try:
         requests.append((conn, conn.recv()))
-    except (EOFError, OSError):  # the client closed its end
-        open_conns.remove(conn)
+    except Exception:  # the client closed its end, or died mid-message: drop the connection
+        clients.remove(conn)
+        conn.close()
 
 
 def _answer(model: Callable[[Arrays], Arrays], requests: list) -> None:
@@ -54,53 +94,119 @@ def _answer(model: Callable[[Arrays], Arrays], requests: list) -> None:
     for (conn, _), n in zip(requests, sizes):
         try:
             conn.send(({k: v[start:start + n] for k, v in outputs.items()}, sum(sizes)))
-        except (BrokenPipeError, OSError):  # a client gone since it asked: its answer is dropped
+        except OSError:  # a client gone since it asked: its answer is dropped
             pass
         start += n
 
 
-def serve(factory: Callable[[], Callable[[Arrays], Arrays]], conns: list, max_wait_ms: float,
-          max_batch: int) -> None:
-    """The server process: build the model, then answer batches until every client is gone."""
+def _gather(control, wake, arrived: queue.SimpleQueue, clients: list, max_wait_ms: float,
+            max_batch: int) -> tuple[list, bool]:
+    """One batch of requests (possibly empty), taking in new clients meanwhile; True once told to stop."""
+    requests: list = []
+    deadline = None
+    while len(requests) < max_batch:
+        waiting = [c for c in clients if all(c is not r for r, _ in requests)]
+        timeout = None if deadline is None else deadline - time.perf_counter()
+        if timeout is not None and timeout <= 0:
+            break
+        ready = wait([control, wake, *waiting], timeout=timeout)
+        if not ready:
+            break
+        for obj in ready:
+            if obj is control:
+                return requests, True
+            if obj is wake:
+                wake.recv()
+                clients.append(arrived.get())
+            else:
+                _take(obj, requests, clients)
+        if requests and deadline is None:
+            deadline = time.perf_counter() + max_wait_ms / 1e3
+    return requests, False
+
+
+def _accept_forever(listener: Listener, arrived: queue.SimpleQueue, wake) -> None:
+    """The server's accepting thread: each new client goes into ``arrived``, with a note on ``wake``."""
+    while True:
+        try:
+            conn = listener.accept()
+        except OSError:  # the listener closed
+            return
+        except Exception:  # a client that failed the handshake
+            continue
+        arrived.put(conn)
+        wake.send(None)
+
+
+def serve(factory: Callable[[], Callable[[Arrays], Arrays]], address: ServerAddress, control, ready,
+          max_wait_ms: float, max_batch: int) -> None:
+    """The server process: build the model, listen, answer batches until ``control`` says stop;
+    then send (requests, forwards) on ``control``."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the driver ends it
     model = factory()
-    open_conns = list(conns)
-    while open_conns:
-        requests: list = []
-        for conn in wait(open_conns):
-            _take(conn, requests, open_conns)
-        deadline = time.perf_counter() + max_wait_ms / 1e3
-        while len(requests) < max_batch and open_conns:
-            waiting = [c for c in open_conns if all(c is not r for r, _ in requests)]
-            remaining = deadline - time.perf_counter()
-            if not waiting or remaining <= 0:
-                break
-            for conn in wait(waiting, timeout=remaining):
-                _take(conn, requests, open_conns)
+    clients: list = []
+    arrived: queue.SimpleQueue = queue.SimpleQueue()
+    wake, wake_end = multiprocessing.Pipe(duplex=False)
+    answered = forwards = 0
+    listener = Listener(address.path, family="AF_UNIX", authkey=address.authkey)
+    threading.Thread(target=_accept_forever, args=(listener, arrived, wake_end), daemon=True).start()
+    ready.send(True)
+    ready.close()
+    stop = False
+    while not stop:
+        requests, stop = _gather(control, wake, arrived, clients, max_wait_ms, max_batch)
         if requests:
             _answer(model, requests)
+            answered, forwards = answered + len(requests), forwards + 1
+    for conn in clients:
+        conn.close()
+    try:
+        control.send((answered, forwards))
+    except OSError:
+        pass
 
 
 class InferenceServer:
-    """Start the server process for ``clients`` clients; ``remotes`` are their handles."""
+    """Start the server process; job processes reach it at ``address``.
 
-    def __init__(self, factory: Callable[[], Callable[[Arrays], Arrays]], clients: int,
-                 max_wait_ms: float = 3.0, max_batch: int | None = None):
+    ``max_batch``: the most requests in one forward (default: no limit but the window)."""
+
+    def __init__(self, factory: Callable[[], Callable[[Arrays], Arrays]], max_wait_ms: float = 3.0,
+                 max_batch: int = 1 << 30, start_timeout_s: float = 300.0):
         ctx = multiprocessing.get_context("spawn")
-        pairs = [ctx.Pipe() for _ in range(clients)]
+        self._dir = tempfile.TemporaryDirectory(prefix="ctxdrive_inference_")
+        self.address = ServerAddress(str(Path(self._dir.name) / "socket"), secrets.token_bytes(16))
+        self._control, server_control = ctx.Pipe()
+        ready, server_ready = ctx.Pipe(duplex=False)
         self.process = ctx.Process(target=serve, daemon=True,
-                                   args=(factory, [s for _, s in pairs], max_wait_ms, max_batch or clients))
+                                   args=(factory, self.address, server_control, server_ready, max_wait_ms, max_batch))
         self.process.start()
-        for _, server_end in pairs:
-            server_end.close()
-        self.remotes = [RemoteModel(client_end) for client_end, _ in pairs]
+        server_control.close()
+        server_ready.close()
+        self.requests = self.forwards = 0  # what it answered, known once it has ended
+        if not ready.poll(start_timeout_s) or not _recv_or_none(ready):
+            code = self.close()
+            raise RuntimeError(f"the inference server did not start (exit code {code})")
 
-    def close(self, timeout_s: float = 60.0) -> Any:
-        """Close this process's client ends and wait for the server to end (then terminate it)."""
-        for remote in self.remotes:
-            remote.close()
+    def close(self, timeout_s: float = 60.0) -> int | None:
+        """Stop the server and wait for it (then terminate it); returns its exit code and fills in
+        ``requests`` and ``forwards``."""
+        try:
+            self._control.send("stop")
+            if self._control.poll(timeout_s):
+                self.requests, self.forwards = self._control.recv()
+        except (OSError, EOFError):  # it had died
+            pass
         self.process.join(timeout_s)
         if self.process.is_alive():
             self.process.terminate()
             self.process.join()
+        self._dir.cleanup()
         return self.process.exitcode
+
+
+def _recv_or_none(conn):
+    try:
+        return conn.recv()
+    except (EOFError, OSError):
+        return None

@@ -127,6 +127,8 @@ class EvalJobSetup:
     #: ``scenario_path`` is the sumocfg; its route file; its route ids): a job on one of those ids is
     #: driven there, on the scenario and world loaded when a job first needs them
     parts: tuple[tuple[RunInfo, Path, tuple[str, ...]], ...] = ()
+    #: where the run's shared model listens (``inference.InferenceServer``), if the agent shares one
+    shared_model: Any = None
 
     def build(self) -> "_EvalJobRunner":
         return _EvalJobRunner(self)
@@ -166,7 +168,10 @@ class _EvalJobRunner(_JobRunner):
 
     def __init__(self, setup: EvalJobSetup):
         from ctxdrive_sumo.agents.loader import create_agent
+        from ctxdrive_sumo.inference import connect, set_process_model
         super().__init__(setup.scenario_cfg, setup.routes_path, setup.run, setup.episode)
+        if setup.shared_model is not None:
+            set_process_model(connect(setup.shared_model))
         self.agent = create_agent(setup.agent_spec, setup.agent_config)
         _limit_torch_threads(setup.torch_threads)
         self._sensor_names = list(getattr(self.agent, "sensors", lambda: [])())

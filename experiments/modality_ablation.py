@@ -22,6 +22,7 @@ from __future__ import annotations
 import argparse
 import csv
 import io
+import json
 import os
 import re
 import sys
@@ -46,7 +47,9 @@ class Profile:
     In closed loop the full profile runs the network every 10th tick (2 Hz, the rate of its
     training frames; the waypoints stay fixed in the world in between): one batch-1 forward takes
     0.1-1 s on the shared 2-core machine, so running it every tick would make the closed loop
-    alone longer than the 2 h budget.
+    alone longer than the 2 h budget. The stuck detector waits ``stuck_s`` (20 s, not TransFuser's
+    55 s): town05_short's routes are 110-440 m long with timeouts of 100-360 s, and a 55 s wait takes
+    most of the shortest ones' time (TransFuser's figure was set for 1-2 km routes).
     """
 
     train_suffix: str  # training scenarios: <town>_train_<suffix>.sumocfg
@@ -58,6 +61,7 @@ class Profile:
     every_k_ticks: int  # the network runs every k-th tick in closed loop
     batch_size: int = 16
     lr: float = 1e-3
+    stuck_s: float = 20.0  # the agent's stuck detector (policy/unblock.py)
 
 
 def _ids(n: int) -> tuple[str, ...]:
@@ -120,7 +124,8 @@ def closed_loop(out: Path, name: str, agent: str, p: Profile, checkpoint: Path |
             args.append("--resume")
         if checkpoint is not None:
             cfg = out / f"agent_{name}.json"
-            cfg.write_text(f'{{"checkpoint": "{checkpoint.resolve()}", "every_k_ticks": {p.every_k_ticks}}}\n')
+            cfg.write_text(json.dumps({"checkpoint": str(checkpoint.resolve()), "every_k_ticks": p.every_k_ticks,
+                                       "unblock": {"stuck_s": p.stuck_s}}) + "\n")
             args += ["--checkpoint", str(cfg)]
         log(f"closed loop: {name} on town05_short routes {','.join(p.heldout_routes)}")
         if sumo_eval(args) != 0:

@@ -11,13 +11,21 @@ it keeps the last prediction fixed in the world and re-expresses it in the curre
 After a long standstill it creeps forward (:mod:`ctxdrive_policy.unblock`, TransFuser's stuck
 detector); ``"unblock": {"stuck_s": 0}`` in the JSON turns that off, other keys of
 :class:`~ctxdrive_policy.unblock.UnblockConfig` tune it.
+
+With ``--workers N`` the job processes can share one network (``ctxdrive_sumo.inference``: one
+server process batching their requests): ``"shared_model": true`` asks for it, ``false`` gives
+each process its own, and the default ``"auto"`` shares it when CUDA is present (one CUDA
+context and batched forwards instead of N).  Shared or not, the network is the same
+:class:`NetworkRunner`; batched forwards equal batch-1 ones to float32 rounding, not bit for bit.
 """
 
 from __future__ import annotations
 
+import functools
 import json
 import math
 from pathlib import Path
+from typing import Mapping
 
 import numpy as np
 import torch
@@ -26,8 +34,9 @@ from ctxdrive_sumo.agents.api import Agent, Observation
 from ctxdrive_sumo.control import Control
 from ctxdrive_sumo.control.pid import WaypointController
 from ctxdrive_sumo.errors import AgentError, UserError
+from ctxdrive_sumo.inference import process_model
 from ctxdrive_sumo.sensors.config import SensorConfig
-from ctxdrive_policy.checkpoint import load_checkpoint
+from ctxdrive_policy.checkpoint import Checkpoint, load_checkpoint
 from ctxdrive_policy.train import default_threads
 from ctxdrive_policy.unblock import Unblocker, UnblockConfig, bev_clear_ahead
 
@@ -40,23 +49,70 @@ def _ego_pose(obs: Observation) -> tuple[np.ndarray, float]:
     return obs.target_point_world[:2] - np.array([c * tp[0] - s * tp[1], s * tp[0] + c * tp[1]]), yaw
 
 
+class NetworkRunner:
+    """A checkpoint's network as a function of numpy batches (the inference server's protocol).
+
+    In: each sensor the network reads, (B, H, W) uint8 for ``bev`` and (B, H, W, 3) uint8 RGB for
+    cameras; ``speed_mps`` (B,); ``target_point`` (B, 2), ego frame.  Out: ``waypoints`` (B, T, 2),
+    ego frame (x forward, y left), m."""
+
+    def __init__(self, checkpoint: Checkpoint | str | Path, device: str | None = None):
+        try:
+            ckpt = checkpoint if isinstance(checkpoint, Checkpoint) else load_checkpoint(checkpoint)
+            model = ckpt.build_model()
+        except UserError as exc:
+            raise AgentError(str(exc)) from None
+        self.sensors = tuple(ckpt.model_config.sensors)
+        self.device = torch.device(device or ("cuda" if torch.cuda.is_available() else "cpu"))
+        torch.set_num_threads(default_threads(1))
+        self.model = model.to(self.device).eval()
+
+    def __call__(self, inputs: Mapping[str, np.ndarray]) -> dict[str, np.ndarray]:
+        sensors = {}
+        for name in self.sensors:
+            t = torch.from_numpy(np.ascontiguousarray(inputs[name]))
+            sensors[name] = (t.long() if name == "bev" else t.permute(0, 3, 1, 2).float().div_(255.0)).to(self.device)
+        speed = torch.as_tensor(inputs["speed_mps"], dtype=torch.float32, device=self.device)
+        target = torch.as_tensor(inputs["target_point"], dtype=torch.float32, device=self.device)
+        with torch.inference_mode():
+            return {"waypoints": self.model(sensors, speed, target).cpu().numpy()}
+
+
+def _read_config(config_path: str | None) -> tuple[Path, dict]:
+    """The checkpoint path and the other options of ``--checkpoint`` / ``--agent-config``."""
+    if config_path is None:
+        raise AgentError("agent 'policy' needs a checkpoint: --checkpoint RUN_DIR/best.pt")
+    path = Path(config_path)
+    if path.suffix != ".json":
+        return path, {}
+    try:
+        opts = json.loads(path.read_text())
+        return (path.parent / opts.pop("checkpoint")).resolve(), opts
+    except (ValueError, KeyError, TypeError, AttributeError) as exc:
+        raise AgentError(f"{path}: not a policy agent config ({type(exc).__name__}: {exc})") from None
+
+
 class PolicyAgent(Agent):
     """The paper's network + the evaluator's PID law."""
 
+    @classmethod
+    def shared_model(cls, config_path: str | None, workers: int):
+        """The factory of the network the ``workers`` job processes share, or None (see the module
+        docstring); the evaluator starts the server with it."""
+        ckpt_path, opts = _read_config(config_path)
+        shared = opts.get("shared_model", "auto")
+        if shared not in (True, False, "auto"):
+            raise AgentError(f"{config_path}: \"shared_model\" must be true, false or \"auto\", got {shared!r}")
+        if shared == "auto":
+            shared = workers > 1 and torch.cuda.is_available()
+        return functools.partial(NetworkRunner, ckpt_path, opts.get("device")) if shared else None
+
     def setup(self, config_path: str | None) -> None:
-        if config_path is None:
-            raise AgentError("agent 'policy' needs a checkpoint: --checkpoint RUN_DIR/best.pt")
-        path, opts = Path(config_path), {}
-        if path.suffix == ".json":
-            try:
-                opts = json.loads(path.read_text())
-                ckpt_path = (path.parent / opts.pop("checkpoint")).resolve()
-            except (ValueError, KeyError, TypeError, AttributeError) as exc:
-                raise AgentError(f"{path}: not a policy agent config ({type(exc).__name__}: {exc})") from None
-        else:
-            ckpt_path = path
+        ckpt_path, opts = _read_config(config_path)
+        path = Path(config_path)
         self.every_k_ticks = int(opts.pop("every_k_ticks", 1))
         device = opts.pop("device", None)
+        opts.pop("shared_model", None)  # read by shared_model() in the driver
         try:
             self.unblocker = Unblocker(UnblockConfig(**opts.pop("unblock", {})))
         except (TypeError, ValueError) as exc:
@@ -65,7 +121,6 @@ class PolicyAgent(Agent):
             raise AgentError(f"{path}: unknown keys {sorted(opts)} or every_k_ticks < 1")
         try:
             ckpt = load_checkpoint(ckpt_path)
-            model = ckpt.build_model()
         except UserError as exc:
             raise AgentError(str(exc)) from None
         from ctxdrive_sumo.sensors.suite import sensor_names
@@ -74,9 +129,7 @@ class PolicyAgent(Agent):
             raise AgentError(f"{ckpt_path}: trained with sensor(s) {', '.join(missing)} that its sensor config "
                              f"cannot render")
         self.checkpoint = ckpt
-        self.device = torch.device(device or ("cuda" if torch.cuda.is_available() else "cpu"))
-        torch.set_num_threads(default_threads(1))
-        self.model = model.to(self.device).eval()
+        self.network = process_model() or NetworkRunner(ckpt, device)
         self.pid = WaypointController()
         self._world_wps: np.ndarray | None = None
 
@@ -94,14 +147,10 @@ class PolicyAgent(Agent):
 
     def predict(self, obs: Observation) -> np.ndarray:
         """(T, 2) waypoints, ego frame (x forward, y left), m."""
-        sensors = {}
-        for name in self.checkpoint.model_config.sensors:
-            t = torch.from_numpy(np.ascontiguousarray(obs.sensors[name])).unsqueeze(0)
-            sensors[name] = (t.long() if name == "bev" else t.permute(0, 3, 1, 2).float().div_(255.0)).to(self.device)
-        speed = torch.tensor([float(obs.speed_mps)], dtype=torch.float32, device=self.device)
-        target = torch.as_tensor(obs.target_point, dtype=torch.float32, device=self.device).reshape(1, 2)
-        with torch.inference_mode():
-            return self.model(sensors, speed, target)[0].cpu().numpy().astype(np.float64)
+        inputs = {name: obs.sensors[name][None] for name in self.checkpoint.model_config.sensors}
+        inputs["speed_mps"] = np.array([obs.speed_mps], dtype=np.float32)
+        inputs["target_point"] = np.asarray(obs.target_point, dtype=np.float32).reshape(1, 2)
+        return self.network(inputs)["waypoints"][0].astype(np.float64)
 
     def run_step(self, obs: Observation) -> Control:
         origin, yaw = _ego_pose(obs)

@@ -152,3 +152,47 @@ def test_unblock_creeps_a_standing_network_forward_but_not_into_a_car(bev_run, s
     # the parked car's rear is at 40.5 m: creeping stops while it is in the 8 m safety box ahead
     assert int(results["parked"]["collisions_vehicle"]) == 0, results["parked"]
     assert 5.0 < driven_m["parked"] < 40.5 - 20.0 - 2.25 - 4.0 < driven_m["free"]
+
+
+def test_the_served_network_answers_as_the_local_one(bev_run):
+    from functools import partial
+
+    import numpy as np
+
+    from ctxdrive_sumo.inference import InferenceServer, connect
+    from ctxdrive_policy.agent import NetworkRunner
+    ckpt = bev_run / "straight" / "best.pt"
+    rng = np.random.default_rng(0)
+    inputs = {"bev": rng.integers(0, 9, (2, 64, 64), dtype=np.uint8),
+              "speed_mps": np.array([0.0, 6.0], dtype=np.float32),
+              "target_point": np.array([[20.0, 0.0], [15.0, -3.0]], dtype=np.float32)}
+    local = NetworkRunner(ckpt, "cpu")(inputs)["waypoints"]
+    server = InferenceServer(partial(NetworkRunner, ckpt, "cpu"))
+    try:
+        remote = connect(server.address)
+        served = [remote({k: v[i:i + 1] for k, v in inputs.items()})["waypoints"][0] for i in range(2)]
+        remote.close()
+    finally:
+        server.close()
+    assert local.shape == (2, 4, 2) and abs(local[1, -1, 0] - local[0, -1, 0]) > 0.1  # the speed matters
+    np.testing.assert_allclose(np.stack(served), local, rtol=1e-5, atol=1e-5)
+    assert server.requests == 2
+
+
+def test_job_processes_share_one_network(bev_run, straight_net, tmp_path, capsys):
+    routes = {"a": [(20, LANE_Y, 0), (60, LANE_Y, 0)], "b": [(25, LANE_Y, 0), (65, LANE_Y, 0)]}
+    cfg = nets.write_scenario(tmp_path, "policy", straight_net, routes)
+    rows = {}
+    for shared in (False, True):
+        agent_cfg = tmp_path / f"agent_{shared}.json"
+        agent_cfg.write_text(json.dumps({"checkpoint": str(bev_run / "straight" / "best.pt"), "every_k_ticks": 5,
+                                         "shared_model": shared}))
+        capsys.readouterr()
+        assert sumo_eval([str(cfg), "--agent", "policy", "--checkpoint", str(agent_cfg), "--workers", "2",
+                          "--out", str(tmp_path / f"run_{shared}")]) == 0
+        err = capsys.readouterr().err
+        assert ("shared model:" in err) == shared, err
+        rows[shared] = read_routes_csv(tmp_path / f"run_{shared}" / "routes.csv")
+    for alone, served in zip(rows[False], rows[True]):
+        assert alone["status"] == served["status"] != "Failed - Agent crashed", served.get("error")
+        assert abs(float(alone["route_completion"]) - float(served["route_completion"])) < 1.0
