@@ -19,7 +19,9 @@ ratios b / a and c / a (of the totals, with the range of the rounds' own ratios)
 size per hour of driving, and the loader's throughput on one core (``cv2.setNumThreads(1)``,
 numba one thread; the modes alternate in blocks of 20 samples): frame sets of three cameras
 + BEV, labels only, perturbed frame sets, and ``SensorSuite.render`` alone on the same
-frames (snapshots rebuilt beforehand), so the loader's own cost is the difference.
+frames (snapshots rebuilt beforehand), so the loader's own cost is the difference; each
+per wall second and per second of the process's CPU time (on a shared machine the second
+figure moves less: it leaves out the time the process waits for a core).
 Targets: b >= 20x real time; loader >= 300 frame sets/s; log < 50 MB/h.
 """
 
@@ -78,8 +80,9 @@ def run_collect(cfg: Path, route_id: str, out: Path, render: bool) -> _RouteTime
     return timer
 
 
-def loader_rates(data: Path, samples: int, seed: int = 0) -> dict[str, float]:
-    """Samples per second on one core: full frame sets, labels only, and perturbed frame sets."""
+def loader_rates(data: Path, samples: int, seed: int = 0) -> dict[str, tuple[float, float]]:
+    """Samples per second on one core, (per wall second, per CPU second): full frame sets, labels
+    only, perturbed frame sets, and the sensors alone."""
     import numba
 
     from ctxdrive_sumo.collect import Perturbation, SceneLogDataset
@@ -101,19 +104,27 @@ def loader_rates(data: Path, samples: int, seed: int = 0) -> dict[str, float]:
         r, k = ds.route_and_frame(i)
         log = logs.setdefault(r, read_log(ds._folders[r] / "log.npz"))
         snaps.append((ds.suite(r), log.snapshot(k, float(ds.meta[r]["step_length_s"]))))
-    spent = dict.fromkeys([*modes, "SensorSuite.render alone, same frames"], 0.0)
+    labels = [*modes, "SensorSuite.render alone, same frames"]
+    wall, cpu = dict.fromkeys(labels, 0.0), dict.fromkeys(labels, 0.0)
     block = 20  # the modes alternate in blocks, so a shared machine's drift hits all of them
     for b in range(0, samples, block):
         for label, (d, pert) in modes.items():
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             for i in order[b:b + block]:
                 d.sample(i, pert)
-            spent[label] += time.perf_counter() - t0
-        t0 = time.perf_counter()
+            wall[label] += time.perf_counter() - t0
+            cpu[label] += time.process_time() - c0
+        t0, c0 = time.perf_counter(), time.process_time()
         for suite, snap in snaps[b:b + block]:
             suite.render(snap)
-        spent["SensorSuite.render alone, same frames"] += time.perf_counter() - t0
-    return {label: samples / t for label, t in spent.items()}
+        wall[labels[-1]] += time.perf_counter() - t0
+        cpu[labels[-1]] += time.process_time() - c0
+    return {label: (samples / wall[label], samples / cpu[label]) for label in labels}
+
+
+def _print_rates(rates: dict[str, tuple[float, float]], indent: str = "") -> None:
+    for label, (per_wall, per_cpu) in rates.items():
+        print(f"{indent}loader, one core, {label:<38} {per_wall:8.1f} /s ({per_cpu:.1f} /s of CPU time)")
 
 
 def main(argv=None) -> None:
@@ -126,8 +137,7 @@ def main(argv=None) -> None:
     p.add_argument("--seed", type=int, default=0, help="which random frames the loader samples")
     a = p.parse_args(argv)
     if a.data is not None:
-        for label, rate in loader_rates(a.data, a.samples, a.seed).items():
-            print(f"loader, one core, {label:<38} {rate:8.1f} /s")
+        _print_rates(loader_rates(a.data, a.samples, a.seed))
         return
     rows = {"a sumo-eval": [], "b sumo-collect": [], "c sumo-collect --render": []}
     with tempfile.TemporaryDirectory(prefix="bench_collect_") as tmp:
@@ -152,8 +162,7 @@ def main(argv=None) -> None:
         meta = json.loads(next((tmp / "col1").rglob("meta.json")).read_text())
         mb_h = meta["log_bytes"] / 1e6 / (meta["frames"] / meta["hz"] / 3600.0)
         print(f"  scene log: {meta['log_bytes']} bytes for {meta['frames']} frames = {mb_h:.1f} MB per hour")
-        for label, rate in loader_rates(tmp / "col1", a.samples).items():
-            print(f"  loader, one core, {label:<38} {rate:8.1f} /s")
+        _print_rates(loader_rates(tmp / "col1", a.samples), "  ")
 
 
 if __name__ == "__main__":

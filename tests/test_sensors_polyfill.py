@@ -16,7 +16,7 @@ F, C, H, W = 100.0, 32.0, 64, 64  # focal, principal point (both axes), image si
 
 def paint(faces: list[tuple[list, bool, int]], rgb_img: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Paint faces (vertices (K, 3), convex, class) in the order given; (class image, depth image),
-    and ``rgb_img`` too when given."""
+    and ``rgb_img`` ((H, W) uint32 pixel words) too when given."""
     verts = np.concatenate([np.asarray(v, dtype=np.float64) for v, _, _ in faces])
     start = np.r_[0, np.cumsum([len(v) for v, _, _ in faces])].astype(np.int64)
     centre = np.array([np.mean(v, axis=0) for v, _, _ in faces])
@@ -27,9 +27,9 @@ def paint(faces: list[tuple[list, bool, int]], rgb_img: np.ndarray | None = None
     frustum /= np.linalg.norm(frustum, axis=1, keepdims=True)
     cls_img, depth = np.zeros((H, W), np.uint8), np.full((H, W), 1000.0, np.float32)
     paint_faces(verts, start, np.array([c for _, c, _ in faces]), np.arange(len(faces), dtype=np.int64),
-                np.zeros((len(faces), 3), np.uint8), np.array([k for _, _, k in faces], np.uint8), normal, plane_d,
+                np.zeros(len(faces), np.uint32), np.array([k for _, _, k in faces], np.uint8), normal, plane_d,
                 centre, radius, frustum, np.eye(3), np.zeros(3), F, C, C, 0.1, 1000.0,
-                np.zeros((1, 1, 3), np.uint8) if rgb_img is None else rgb_img, cls_img, depth, rgb_img is not None,
+                np.zeros((1, 1), np.uint32) if rgb_img is None else rgb_img, cls_img, depth, rgb_img is not None,
                 True, True)
     return cls_img, depth
 
@@ -69,8 +69,8 @@ def test_later_faces_are_painted_over_earlier_ones():
 
 def test_requested_images_of_different_sizes_are_refused():
     with pytest.raises(ValueError, match="differ in size"):
-        paint([(rect(-1.0, 1.0, -1.0, 1.0), True, 5)], rgb_img=np.zeros((1, 1, 3), np.uint8))
-    cls_img, _ = paint([(rect(-1.0, 1.0, -1.0, 1.0), True, 5)], rgb_img=np.zeros((H, W, 3), np.uint8))
+        paint([(rect(-1.0, 1.0, -1.0, 1.0), True, 5)], rgb_img=np.zeros((1, 1), np.uint32))
+    cls_img, _ = paint([(rect(-1.0, 1.0, -1.0, 1.0), True, 5)], rgb_img=np.zeros((H, W), np.uint32))
     assert cls_img[32, 32] == 5  # the same size: painted
 
 

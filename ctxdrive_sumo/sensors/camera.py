@@ -4,7 +4,10 @@ Per camera and frame:
 1. the ground is a plane at the ego's elevation, so its image is a homography of
    the world-aligned ground texture (``cv2.warpPerspective``, rows below the horizon
    only, each band of rows from the mip level that matches its ground footprint); the
-   sky is a fixed gradient above the horizon; distant rows fade into haze;
+   sky is a fixed gradient above the horizon; distant rows fade into haze.  The image is
+   composed as RGBA (one 32-bit word per pixel, alpha unused) and converted to RGB at
+   the end: OpenCV warps four channels faster than three, and the painter fills a span
+   with one word store per pixel;
 2. faces (extruded obstacles, traffic-light structures with lit lamps, actor boxes)
    are distance and back-face culled, sorted far to near by the distance of their
    centres (painter's algorithm), then clipped against the near plane (so nothing
@@ -63,11 +66,14 @@ MAX_MIP_LEVEL = 1
 
 def texture_pyramid(texture: np.ndarray, world_from_px: np.ndarray,
                     levels: int = MAX_MIP_LEVEL) -> tuple[tuple[np.ndarray, np.ndarray], ...]:
-    """Mip levels 0..levels of the ground texture, each (image, (3, 3) its pixel (u, v, 1) -> world).
+    """Mip levels 0..levels of the (H, W, 3) ground texture, each (RGBA image (alpha 255), (3, 3)
+    its pixel (u, v, 1) -> world).
 
     Level L is the texture area-averaged by 2**L: far ground rows sample it instead of the
     full-resolution texture, which both removes the aliasing of a minified texture and keeps
-    the warp's memory reads local (the full texture of a town is over 100 MB).
+    the warp's memory reads local (the full texture of a town is over 100 MB).  The levels are
+    averaged in RGB and only then given their alpha channel, so their colours are those of the
+    RGB pyramid; a bilinear warp treats every channel alike.
     """
     out = [(texture, world_from_px)]
     h0, w0 = texture.shape[:2]
@@ -77,7 +83,7 @@ def texture_pyramid(texture: np.ndarray, world_from_px: np.ndarray,
         sx, sy = w0 / img.shape[1], h0 / img.shape[0]  # level pixel centre (u + 0.5) s - 0.5 in level-0 pixels
         to_level0 = np.array([[sx, 0.0, 0.5 * sx - 0.5], [0.0, sy, 0.5 * sy - 0.5], [0.0, 0.0, 1.0]])
         out.append((img, world_from_px @ to_level0))
-    return tuple(out)
+    return tuple((cv2.cvtColor(img, cv2.COLOR_RGB2RGBA), m) for img, m in out)
 
 
 def mip_bands(depth_per_row: np.ndarray, v0: int, focal_px: float, m_per_px: float,
@@ -106,12 +112,12 @@ class CameraView:
     xn: np.ndarray  # (W,) normalised x of each column
     yn: np.ndarray  # (H,) normalised y of each row
     ground_depth: np.ndarray  # (H,) float64 depth of the ground per row (inf where sky)
-    background: np.ndarray  # (H, W, 3) uint8 sky gradient; haze at and below the horizon
+    background: np.ndarray  # (H, W, 4) uint8 RGBA sky gradient; haze at and below the horizon
     bands: tuple[tuple[int, int, int, np.ndarray], ...]  # (row0, row1, mip level, K shifted up by row0)
     frustum: np.ndarray  # (4, 3) unit inward normals of the side planes (through the camera centre)
     fog_rows: slice  # the ground rows (from ground_v0) with haze > 0
     fog_weights: tuple[np.ndarray, np.ndarray, np.ndarray]  # those rows' (1 - haze, haze) (R, W) float32,
-    # and the haze colour (R, W, 3) uint8, for cv2.blendLinear
+    # and the haze colour (R, W, 4) uint8 RGBA, for cv2.blendLinear
     depth_image: np.ndarray  # (H, W) float32 depth of an empty scene (ground, else max_depth_m)
 
 
@@ -132,7 +138,7 @@ def make_view(cfg: CameraConfig, texture_m_per_px: float) -> CameraView:
     fog = np.clip((depth - cfg.fog_start_m) / (cfg.far_m - cfg.fog_start_m), 0.0, 1.0)
     t = np.clip((np.arange(h) - horizon_v) / -max(horizon_v, 1.0), 0.0, 1.0)[:, None] ** 0.7  # 0 at horizon
     sky_rows = (HAZE * (1 - t) + SKY_TOP * t).astype(np.uint8)
-    background = np.repeat(sky_rows[:, None, :], w, axis=1)
+    background = np.repeat(np.c_[sky_rows, np.full(h, 255, np.uint8)][:, None, :], w, axis=1)
     bands = tuple((a, b, level, np.array([[1.0, 0.0, 0.0], [0.0, 1.0, -a], [0.0, 0.0, 1.0]]) @ cfg.intrinsics)
                   for a, b, level in mip_bands(depth, v0, f, texture_m_per_px))
     # pixel centres span [-0.5, W - 0.5]: u = f x / z + cx >= -0.5  <=>  f x + (cx + 0.5) z >= 0, etc.
@@ -141,7 +147,7 @@ def make_view(cfg: CameraConfig, texture_m_per_px: float) -> CameraView:
     hazy = np.flatnonzero(fog[v0:] > 0)  # contiguous: the haze grows towards the horizon
     fog_rows = slice(int(hazy[0]), int(hazy[-1]) + 1) if len(hazy) else slice(0, 0)
     haze = np.repeat(fog[v0:][fog_rows].astype(np.float32)[:, None], w, axis=1)
-    fog_weights = (1.0 - haze, haze, np.full((len(haze), w, 3), HAZE, np.uint8))
+    fog_weights = (1.0 - haze, haze, np.full((len(haze), w, 4), (*HAZE, 255), np.uint8))
     depth_image = np.repeat(np.minimum(depth, cfg.max_depth_m).astype(np.float32)[:, None], w, axis=1)
     return CameraView(cfg, horizon_v, v0, xn, yn, depth, background, bands, frustum, fog_rows, fog_weights,
                       depth_image)
@@ -152,8 +158,8 @@ class CameraStatic:
     """Per-network inputs of the cameras."""
 
     raster: StaticRaster
-    textures: tuple[tuple[np.ndarray, np.ndarray], ...]  # ground texture mip levels (see texture_pyramid);
-    # level 0 shares the raster's pixel grid
+    textures: tuple[tuple[np.ndarray, np.ndarray], ...]  # RGBA ground texture mip levels (see
+    # texture_pyramid); level 0 shares the raster's pixel grid
     strips: LightStrips
     quads: FaceSet  # obstacle sides and quadrilateral tops, traffic-light structures (convex), of the whole town
     caps: FaceSet  # the other obstacle tops (filled even-odd)

@@ -34,7 +34,8 @@ _LAMP_BIAS_M = -0.5  # lamps sort 0.5 m nearer than they are, so they are drawn 
 
 
 def _ground(static: CameraStatic, view: CameraView, pose: CameraPose, ground_z: float, outputs) -> dict:
-    """The empty scene: sky, and the ground texture (or classes) warped onto the rows below the horizon."""
+    """The empty scene: sky, and the ground texture (or classes) warped onto the rows below the horizon.
+    ``rgb`` is (H, W, 4) RGBA here, for the painter (see :func:`render_cameras`)."""
     cfg = view.cfg
     w, h, v0 = cfg.crop_width_px, cfg.crop_height_px, view.ground_v0
     out = {}
@@ -53,7 +54,7 @@ def _ground(static: CameraStatic, view: CameraView, pose: CameraPose, ground_z: 
         for row0, row1, level, k in view.bands:
             texture, world_from_px = static.textures[level]
             cv2.warpPerspective(texture, k @ plane @ world_from_px, (w, row1 - row0), dst=out["rgb"][row0:row1],
-                                flags=cv2.INTER_LINEAR, borderMode=cv2.BORDER_CONSTANT, borderValue=TERRAIN)
+                                flags=cv2.INTER_LINEAR, borderMode=cv2.BORDER_CONSTANT, borderValue=_TERRAIN_RGBA)
         hazy = out["rgb"][v0:][view.fog_rows]
         if len(hazy):
             keep, haze, colour = view.fog_weights
@@ -66,7 +67,8 @@ def _ground(static: CameraStatic, view: CameraView, pose: CameraPose, ground_z: 
     return out
 
 
-_NO_RGB, _NO_CLS, _NO_DEPTH = np.zeros((1, 1, 3), np.uint8), np.zeros((1, 1), np.uint8), np.zeros((1, 1), np.float32)
+_TERRAIN_RGBA = (*TERRAIN, 255)
+_NO_RGBA, _NO_CLS, _NO_DEPTH = np.zeros((1, 1), np.uint32), np.zeros((1, 1), np.uint8), np.zeros((1, 1), np.float32)
 
 
 def frame_faces(static: CameraStatic, snapshot: WorldSnapshot, far_m: float) -> Faces:
@@ -88,7 +90,8 @@ def frame_faces(static: CameraStatic, snapshot: WorldSnapshot, far_m: float) -> 
 def camera_grounds(static: CameraStatic, views: Mapping[str, CameraView], outputs: Mapping[str, frozenset[str]],
                    ego_xy, ego_z: float, ego_yaw_rad: float) -> dict[str, tuple[CameraPose, dict[str, np.ndarray]]]:
     """What a frame needs of the ego's pose alone: per camera named in ``outputs``, its pose and its
-    empty scene (sky and ground, the requested outputs), for the faces to be painted on."""
+    empty scene (sky and ground, the requested outputs; ``rgb`` as (H, W, 4) RGBA), for the faces
+    to be painted on."""
     grounds = {}
     for name, kinds in outputs.items():
         view = views[name]
@@ -116,16 +119,20 @@ def render_cameras(static: CameraStatic, views: Mapping[str, CameraView], snapsh
     for names in rigs.values():
         rig = [views[n] for n in names]
         pos = grounds[names[0]][0].pos
-        order, rgb, plane_d = cull_and_sort(faces.centre, faces.radius, faces.normal, faces.bias, faces.rgb,
-                                            pos, rig[0].cfg.far_m, rig[0].cfg.fog_start_m, HAZE)
+        order, rgba, plane_d = cull_and_sort(faces.centre, faces.radius, faces.normal, faces.bias, faces.rgb,
+                                             pos, rig[0].cfg.far_m, rig[0].cfg.fog_start_m, HAZE)
+        words = rgba.view(np.uint32)[:, 0]  # each face's RGBA bytes as one pixel word
         for name, view in zip(names, rig):
             pose, out = grounds[name]
             images[name] = out
             cfg = view.cfg
             cx, cy = cfg.principal_px
-            paint_faces(faces.verts, faces.start, faces.convex, order, rgb, faces.cls, faces.normal, plane_d,
+            canvas = out.get("rgb")
+            paint_faces(faces.verts, faces.start, faces.convex, order, words, faces.cls, faces.normal, plane_d,
                         faces.centre, faces.radius, view.frustum, pose.rot, pose.pos, cfg.focal_px, cx, cy,
                         cfg.near_m, cfg.max_depth_m,
-                        out.get("rgb", _NO_RGB), out.get("semantic", _NO_CLS), out.get("depth", _NO_DEPTH),
-                        "rgb" in out, "semantic" in out, "depth" in out)
+                        _NO_RGBA if canvas is None else canvas.view(np.uint32)[..., 0], out.get("semantic", _NO_CLS),
+                        out.get("depth", _NO_DEPTH), canvas is not None, "semantic" in out, "depth" in out)
+            if canvas is not None:
+                out["rgb"] = cv2.cvtColor(canvas, cv2.COLOR_RGBA2RGB)
     return images

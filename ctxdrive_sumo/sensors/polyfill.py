@@ -7,7 +7,8 @@ once and cached on disk) takes the faces already sorted far to near and, per fac
 1. moves its vertices into the camera frame and clips them to ``z >= near``
    (Sutherland-Hodgman against one plane, so nothing behind the camera is mirrored);
 2. projects them with the pinhole model and drops faces outside the image;
-3. fills it scanline by scanline into the requested images (RGB, class, depth).
+3. fills it scanline by scanline into the requested images (RGBA as one 32-bit word per
+   pixel, class, depth).
 
 Coverage rule (close to OpenCV's ``fillConvexPoly``): the rows from ``round(y_min)``
 to ``round(y_max)``, each from ``round(x_left)`` to ``round(x_right)`` of the polygon
@@ -88,13 +89,13 @@ def cull_and_sort(centre: np.ndarray, radius: np.ndarray, normal: np.ndarray, bi
 
     Keeps the faces whose bounding sphere reaches within ``far`` of ``pos`` and that face it;
     returns (their indices sorted far to near by the distance of their centre plus ``bias``,
-    stable; (F, 3) uint8 colours faded towards ``haze`` from ``fog_start`` to ``far``; (F,)
-    plane offsets n . (centre - pos)).  Entries of culled faces are left unset.
+    stable; (F, 4) uint8 RGBA colours faded towards ``haze`` from ``fog_start`` to ``far``, alpha
+    255; (F,) plane offsets n . (centre - pos)).  Entries of culled faces are left unset.
     """
     n_face = len(radius)
     idx = np.empty(n_face, np.int64)
     key = np.empty(n_face)
-    out_rgb = np.empty((n_face, 3), np.uint8)
+    out_rgb = np.empty((n_face, 4), np.uint8)
     plane_d = np.empty(n_face)
     n = 0
     for j in range(n_face):
@@ -111,13 +112,14 @@ def cull_and_sort(centre: np.ndarray, radius: np.ndarray, normal: np.ndarray, bi
             fog = min(max((dist - fog_start) / (far - fog_start), 0.0), 1.0)
             for c in range(3):
                 out_rgb[j, c] = np.uint8(rgb[j, c] * (1.0 - fog) + haze[c] * fog)
+            out_rgb[j, 3] = 255
             plane_d[j] = facing
     return idx[:n][np.argsort(key[:n], kind="mergesort")], out_rgb, plane_d
 
 
 @numba.njit(cache=True, nogil=True)
 def paint_faces(verts: np.ndarray, start: np.ndarray, convex: np.ndarray, order: np.ndarray,
-                rgb: np.ndarray, cls: np.ndarray, normal: np.ndarray, plane_d: np.ndarray,
+                colour: np.ndarray, cls: np.ndarray, normal: np.ndarray, plane_d: np.ndarray,
                 centre: np.ndarray, radius: np.ndarray, frustum: np.ndarray, rot: np.ndarray, pos: np.ndarray,
                 focal: float, cx: float, cy: float, near: float, max_depth: float, rgb_img: np.ndarray,
                 cls_img: np.ndarray, depth_img: np.ndarray, want_rgb: bool, want_cls: bool,
@@ -125,7 +127,8 @@ def paint_faces(verts: np.ndarray, start: np.ndarray, convex: np.ndarray, order:
     """Paint the faces ``order`` (far to near) into one camera's images.
 
     Faces: vertices ``verts[start[j]:start[j + 1]]`` (world, (V, 3)), ``convex[j]``,
-    ``rgb[j]`` (3,) uint8, ``cls[j]``, world ``normal[j]`` and plane offset ``plane_d[j]``
+    ``colour[j]`` uint32 (the pixel word written to ``rgb_img``, (H, W) uint32: e.g. an RGBA
+    image viewed as words), ``cls[j]``, world ``normal[j]`` and plane offset ``plane_d[j]``
     (n . (X - pos)), bounding sphere ``centre[j]``, ``radius[j]``.  Camera: unit inward
     normals of its 4 side planes ``frustum`` (camera frame), ``rot`` cam-from-world, centre ``pos``, pinhole
     (``focal``, ``cx``, ``cy``).  Only the ``want_*`` images are written (the others may be any
@@ -133,7 +136,7 @@ def paint_faces(verts: np.ndarray, start: np.ndarray, convex: np.ndarray, order:
     compiled code does not check its indices).
     """
     h, w = -1, -1
-    for wanted, shape in ((want_rgb, rgb_img.shape[:2]), (want_cls, cls_img.shape), (want_depth, depth_img.shape)):
+    for wanted, shape in ((want_rgb, rgb_img.shape), (want_cls, cls_img.shape), (want_depth, depth_img.shape)):
         if wanted:
             if h >= 0 and (shape[0] != h or shape[1] != w):
                 raise ValueError("paint_faces: the requested images differ in size")
@@ -149,6 +152,7 @@ def paint_faces(verts: np.ndarray, start: np.ndarray, convex: np.ndarray, order:
     uv = np.empty((2 * k_max + 2, 2))
     xs = np.empty(2 * k_max + 2)
     lo, hi = np.empty(h), np.empty(h)  # per row: the span of the convex face being filled
+    words = rgb_img.reshape(-1)  # flat; with unsigned offsets the span fill compiles to plain stores
     for j in order:
         sx, sy, sz = centre[j, 0] - pos[0], centre[j, 1] - pos[1], centre[j, 2] - pos[2]
         cz = rot[2, 0] * sx + rot[2, 1] * sy + rot[2, 2] * sz
@@ -184,7 +188,8 @@ def paint_faces(verts: np.ndarray, start: np.ndarray, convex: np.ndarray, order:
             for y in range(row0, row1 + 1):
                 lo[y], hi[y] = np.inf, -np.inf
             for i in range(n):
-                ax, ay, bx, by = uv[i, 0], uv[i, 1], uv[(i + 1) % n, 0], uv[(i + 1) % n, 1]
+                i1 = i + 1 if i + 1 < n else 0
+                ax, ay, bx, by = uv[i, 0], uv[i, 1], uv[i1, 0], uv[i1, 1]
                 if ay == by:
                     continue
                 slope = (bx - ax) / (by - ay)
@@ -208,10 +213,10 @@ def paint_faces(verts: np.ndarray, start: np.ndarray, convex: np.ndarray, order:
                 if not xs[p] <= xs[p + 1]:
                     continue
                 a, b = max(_round(xs[p]), 0), min(_round(xs[p + 1]), w - 1)
-                if want_rgb:
-                    r, g, bl = rgb[j, 0], rgb[j, 1], rgb[j, 2]
-                    for x in range(a, b + 1):
-                        rgb_img[y, x, 0], rgb_img[y, x, 1], rgb_img[y, x, 2] = r, g, bl
+                if want_rgb and a <= b:
+                    word, o = colour[j], np.uint64(y) * np.uint64(w) + np.uint64(a)
+                    for i in range(np.uint64(b - a + 1)):
+                        words[o + i] = word
                 if want_cls:
                     c = cls[j]
                     for x in range(a, b + 1):
