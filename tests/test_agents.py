@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import sys
 import textwrap
 
 import numpy as np
@@ -51,6 +52,16 @@ def test_plugin_from_file_with_config(plugin, tmp_path):
     cfg.write_text("0.25")
     agent = create_agent(f"{plugin}:Straight", str(cfg))
     assert agent.throttle == 0.25 and agent.sensors() == ["bev"]
+
+
+def test_plugin_file_imports_a_module_beside_it(tmp_path, monkeypatch):
+    monkeypatch.setattr(sys, "path", list(sys.path))  # the loader adds the file's folder
+    (tmp_path / "speeds_beside.py").write_text("THROTTLE = 0.3\n")
+    (tmp_path / "uses_sibling.py").write_text(
+        "from speeds_beside import THROTTLE\nfrom ctxdrive_sumo.agents import Agent, Control\n\n"
+        "class Sibling(Agent):\n    def run_step(self, obs):\n        return Control(throttle=THROTTLE)\n")
+    agent = create_agent(f"{tmp_path / 'uses_sibling.py'}:Sibling")
+    assert agent.run_step(None).throttle == 0.3
 
 
 def test_plugin_from_module(plugin, monkeypatch):

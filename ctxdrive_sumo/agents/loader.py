@@ -21,8 +21,13 @@ BUILTIN_AGENTS = {
 
 
 def _import_file(path: Path):
+    """Import an agent file; its folder joins ``sys.path`` (as the Leaderboard's agent loading does),
+    so the file may import modules beside it."""
     if not path.is_file():
         raise AgentError(f"{path}: agent file not found")
+    folder = str(path.resolve().parent)
+    if folder not in sys.path:
+        sys.path.insert(0, folder)
     name = f"ctxdrive_plugin_{path.stem}_{abs(hash(str(path.resolve()))) % 10**8}"
     spec = importlib.util.spec_from_file_location(name, path)
     if spec is None or spec.loader is None:
