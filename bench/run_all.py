@@ -148,7 +148,7 @@ def main(argv=None) -> None:
     p.add_argument("--chunk", type=int, default=200, help="ticks per lock-step turn")
     p.add_argument("--rounds", type=int, default=1, help="alternating rounds of the collection and workers rows")
     p.add_argument("--routes", default="16-19", help="town05_long routes of the workers rows")
-    p.add_argument("--max-ticks", type=int, default=600, help="ticks per route of the workers row")
+    p.add_argument("--max-ticks", type=int, default=1200, help="ticks per route of the workers rows")
     p.add_argument("--repeats", type=int, default=5, help="timed forward passes per batch size")
     a = p.parse_args(argv)
     print(f"machine: {machine()}; load average at the start {load()}", flush=True)
