@@ -6,11 +6,12 @@ sit at one point and differ only in yaw:
 1. per frame: one flat face list (:class:`~ctxdrive_sumo.sensors.scene.FaceBuffer`):
    the static faces of the whole town (copied in once), the lamps lit by the lights'
    states, the actor boxes;
-2. per camera position: distance and back-face culling (one compiled pass over every
-   face, some 20,000 in the largest town: cheaper than picking the near ones in Python,
-   and the same cost wherever the previous frame was), haze on the face colours and
-   the painter's sort (:func:`~ctxdrive_sumo.sensors.polyfill.cull_and_sort`), once
-   for every camera mounted there;
+2. per camera position: distance and back-face culling (one compiled pass over the
+   faces of the grid cells within reach, out of some 20,000 static faces in the largest
+   town, and over the actor boxes; the same cost wherever the previous frame was), haze
+   on the face colours and the painter's sort
+   (:func:`~ctxdrive_sumo.sensors.cull.cull_and_sort`), once for every camera mounted
+   there;
 3. per camera: the ground warp, then one compiled call that tests each face's bounding
    sphere against the frustum, clips, projects and fills it
    (:func:`~ctxdrive_sumo.sensors.polyfill.paint_faces`).
@@ -25,7 +26,8 @@ import numpy as np
 
 from ctxdrive_sumo.sensors.camera import HAZE, TERRAIN, CameraPose, CameraStatic, CameraView, camera_pose
 from ctxdrive_sumo.sensors.classes import CameraClass
-from ctxdrive_sumo.sensors.polyfill import cull_and_sort, paint_faces
+from ctxdrive_sumo.sensors.cull import cull_and_sort
+from ctxdrive_sumo.sensors.polyfill import paint_faces
 from ctxdrive_sumo.sensors.scene import Faces, lamp_faces
 from ctxdrive_sumo.sensors.signals import strip_classes
 from ctxdrive_sumo.sim.snapshot import WorldSnapshot
@@ -119,8 +121,9 @@ def render_cameras(static: CameraStatic, views: Mapping[str, CameraView], snapsh
     for names in rigs.values():
         rig = [views[n] for n in names]
         pos = grounds[names[0]][0].pos
-        order, rgba, plane_d = cull_and_sort(faces.centre, faces.radius, faces.normal, faces.bias, faces.rgb,
-                                             pos, rig[0].cfg.far_m, rig[0].cfg.fog_start_m, HAZE)
+        order, rgba, plane_d = cull_and_sort(static.buffer.grid, faces.centre, faces.radius, faces.normal,
+                                             faces.bias, faces.rgb, pos, rig[0].cfg.far_m, rig[0].cfg.fog_start_m,
+                                             HAZE)
         words = rgba.view(np.uint32)[:, 0]  # each face's RGBA bytes as one pixel word
         for name, view in zip(names, rig):
             pose, out = grounds[name]

@@ -83,41 +83,6 @@ def _span(uv: np.ndarray, n: int, ys: float, convex: bool, xs: np.ndarray) -> in
 
 
 @numba.njit(cache=True, nogil=True)
-def cull_and_sort(centre: np.ndarray, radius: np.ndarray, normal: np.ndarray, bias: np.ndarray, rgb: np.ndarray,
-                  pos: np.ndarray, far: float, fog_start: float, haze: np.ndarray):
-    """The faces a camera at ``pos`` may see, in painter's order, with their colours in the haze.
-
-    Keeps the faces whose bounding sphere reaches within ``far`` of ``pos`` and that face it;
-    returns (their indices sorted far to near by the distance of their centre plus ``bias``,
-    stable; (F, 4) uint8 RGBA colours faded towards ``haze`` from ``fog_start`` to ``far``, alpha
-    255; (F,) plane offsets n . (centre - pos)).  Entries of culled faces are left unset.
-    """
-    n_face = len(radius)
-    idx = np.empty(n_face, np.int64)
-    key = np.empty(n_face)
-    out_rgb = np.empty((n_face, 4), np.uint8)
-    plane_d = np.empty(n_face)
-    n = 0
-    for j in range(n_face):
-        dx, dy, dz = centre[j, 0] - pos[0], centre[j, 1] - pos[1], centre[j, 2] - pos[2]
-        if abs(dx) > far + radius[j] + 1.0 or abs(dy) > far + radius[j] + 1.0:  # far on one axis: cheap early out
-            continue
-        facing = normal[j, 0] * dx + normal[j, 1] * dy + normal[j, 2] * dz
-        if not facing < 0:
-            continue
-        dist = math.sqrt(dx * dx + dy * dy + dz * dz)
-        if dist - radius[j] < far:
-            idx[n], key[n] = j, -(dist + bias[j])
-            n += 1
-            fog = min(max((dist - fog_start) / (far - fog_start), 0.0), 1.0)
-            for c in range(3):
-                out_rgb[j, c] = np.uint8(rgb[j, c] * (1.0 - fog) + haze[c] * fog)
-            out_rgb[j, 3] = 255
-            plane_d[j] = facing
-    return idx[:n][np.argsort(key[:n], kind="mergesort")], out_rgb, plane_d
-
-
-@numba.njit(cache=True, nogil=True)
 def paint_faces(verts: np.ndarray, start: np.ndarray, convex: np.ndarray, order: np.ndarray,
                 colour: np.ndarray, cls: np.ndarray, normal: np.ndarray, plane_d: np.ndarray,
                 centre: np.ndarray, radius: np.ndarray, frustum: np.ndarray, rot: np.ndarray, pos: np.ndarray,

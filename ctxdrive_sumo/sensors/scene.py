@@ -19,6 +19,7 @@ import numba
 import numpy as np
 
 from ctxdrive_sumo.sensors.classes import CameraClass
+from ctxdrive_sumo.sensors.cull import FaceGrid
 from ctxdrive_sumo.sensors.signals import LightStrips
 from ctxdrive_sumo.sim.snapshot import ActorKind, Actors
 from ctxdrive_sumo.world.map import Obstacle
@@ -444,12 +445,13 @@ class FaceBuffer:
     """The renderer's face list, reused from frame to frame: the static faces and the lamps
     (copied in when other face sets are given, or the actors outgrow the spare room), then
     each frame's actor boxes, written in place.  What a frame gets back is overwritten by the
-    next frame's call."""
+    next frame's call.  ``grid`` buckets the static faces for the cull."""
 
     def __init__(self):
         self._static: tuple | None = None  # (quads, caps, lamps) the buffer holds
         self._faces: Faces | None = None
         self._n = 0  # static faces, lamps last
+        self.grid: FaceGrid | None = None
 
     def frame(self, quads: FaceSet, caps: FaceSet, lamps: FaceSet, lit: FaceSet, lamp_bias: float, actors: Actors,
               builder: ActorFaces) -> Faces:
@@ -462,6 +464,7 @@ class FaceBuffer:
             spare = max(2 * extra, 256)
             self._faces = Faces.of([(quads, 0.0), (caps, 0.0), (lamps, lamp_bias)], spare_faces=spare)
             self._static, self._n = (quads, caps, lamps), len(self._faces) - spare
+            self.grid = FaceGrid.build(self._faces.centre[:self._n], self._faces.radius[:self._n])
         faces, n = self._faces, self._n
         faces.rgb[n - len(lit):n], faces.cls[n - len(lit):n] = lit.rgb, lit.cls
         return faces.head(builder.write(actors, faces, n))
