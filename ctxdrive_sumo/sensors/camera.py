@@ -166,6 +166,15 @@ class CameraStatic:
     lamps: Lamps
     actors: ActorFaces  # the actor boxes (memoised colours: results never depend on what is cached)
     buffer: FaceBuffer = field(default_factory=FaceBuffer)  # the renderer's reused face list
+    canvases: dict = field(default_factory=dict)  # camera name -> its reused RGBA scratch image
+
+    def canvas(self, name: str, height_px: int, width_px: int) -> np.ndarray:
+        """Camera ``name``'s (H, W, 4) uint8 RGBA scratch image, reused from frame to frame (a fresh
+        array would cost its page faults every frame); the renderer returns copies."""
+        img = self.canvases.get(name)
+        if img is None or img.shape[:2] != (height_px, width_px):
+            img = self.canvases[name] = np.empty((height_px, width_px, 4), np.uint8)
+        return img
 
 
 def build_camera_static(world: WorldMap, raster: StaticRaster, strips: LightStrips) -> CameraStatic:

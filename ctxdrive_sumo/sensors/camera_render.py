@@ -42,7 +42,7 @@ def _ground(static: CameraStatic, view: CameraView, pose: CameraPose, ground_z: 
     w, h, v0 = cfg.crop_width_px, cfg.crop_height_px, view.ground_v0
     out = {}
     if "rgb" in outputs:  # the sky; the warps below write every ground pixel
-        out["rgb"] = np.empty_like(view.background)
+        out["rgb"] = static.canvas(cfg.name, h, w)
         out["rgb"][:v0] = view.background[:v0]
     if "semantic" in outputs:
         out["semantic"] = np.full((h, w), CameraClass.SKY, dtype=np.uint8)
@@ -92,8 +92,8 @@ def frame_faces(static: CameraStatic, snapshot: WorldSnapshot, far_m: float) -> 
 def camera_grounds(static: CameraStatic, views: Mapping[str, CameraView], outputs: Mapping[str, frozenset[str]],
                    ego_xy, ego_z: float, ego_yaw_rad: float) -> dict[str, tuple[CameraPose, dict[str, np.ndarray]]]:
     """What a frame needs of the ego's pose alone: per camera named in ``outputs``, its pose and its
-    empty scene (sky and ground, the requested outputs; ``rgb`` as (H, W, 4) RGBA), for the faces
-    to be painted on."""
+    empty scene (sky and ground, the requested outputs; ``rgb`` in the camera's reused (H, W, 4)
+    RGBA canvas), for the faces to be painted on."""
     grounds = {}
     for name, kinds in outputs.items():
         view = views[name]

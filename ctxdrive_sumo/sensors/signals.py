@@ -16,7 +16,7 @@ not drawn.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Mapping
 
 import numpy as np
@@ -32,6 +32,12 @@ _STATE_CLASS = {"r": BevClass.RED_LIGHT, "s": BevClass.RED_LIGHT, "u": BevClass.
                 "y": BevClass.YELLOW_LIGHT,
                 "G": BevClass.GREEN_LIGHT, "g": BevClass.GREEN_LIGHT}
 _RESTRICTIVENESS = {BevClass.GREEN_LIGHT: 1, BevClass.YELLOW_LIGHT: 2, BevClass.RED_LIGHT: 3}
+_CHAR_RANK = np.zeros(256, np.uint8)  # state byte -> restrictiveness (0: not drawn)
+for _char, _cls in _STATE_CLASS.items():
+    _CHAR_RANK[ord(_char)] = _RESTRICTIVENESS[_cls]
+_RANK_CLASS = np.zeros(4, np.uint8)  # restrictiveness -> BevClass (0: not drawn)
+for _cls, _rank in _RESTRICTIVENESS.items():
+    _RANK_CLASS[_rank] = _cls
 
 
 @dataclass(frozen=True, eq=False)
@@ -57,9 +63,23 @@ class LightStrips:
     left: np.ndarray
     half_width_m: np.ndarray
     z_m: np.ndarray
+    _memo: dict = field(default_factory=dict, repr=False)  # the link table; the last states and classes
 
     def __len__(self) -> int:
         return len(self.lane_ids)
+
+    def _link_table(self) -> tuple:
+        """(light ids, (L,) light of each link, (L,) its index in the state string, (K,) each strip's
+        first link): every strip's links, strip after strip."""
+        table = self._memo.get("links")
+        if table is None:
+            tls_ids = tuple(sorted({t for links in self.links for t, _ in links}))
+            column = {t: i for i, t in enumerate(tls_ids)}
+            flat = [(column[t], index) for links in self.links for t, index in links]
+            first = np.cumsum([0] + [len(links) for links in self.links[:-1]]).astype(np.int64)
+            arr = np.array(flat, dtype=np.int64).reshape(-1, 2)
+            table = self._memo["links"] = (tls_ids, arr[:, 0], arr[:, 1], first)
+        return table
 
     def polygons(self, length_m: float) -> np.ndarray:
         """(K, 4, 2) strip rectangles from the stop line back ``length_m`` along the lane."""
@@ -109,5 +129,27 @@ def state_class(tls_states: Mapping[str, str], links: tuple[tuple[str, int], ...
 
 
 def strip_classes(strips: LightStrips, tls_states: Mapping[str, str], which: np.ndarray) -> np.ndarray:
-    """(len(which),) uint8 BevClass of strips ``which`` (indices) under ``tls_states``."""
-    return np.array([state_class(tls_states, strips.links[i]) for i in which], dtype=np.uint8)
+    """(len(which),) uint8 BevClass of strips ``which`` (indices) under ``tls_states``: what
+    :func:`state_class` gives for each, from one vectorised pass over every strip, kept for the
+    next call with equal states (the BEV and the cameras of a frame ask for the same ones)."""
+    return all_strip_classes(strips, tls_states)[np.asarray(which, dtype=np.int64)]
+
+
+def all_strip_classes(strips: LightStrips, tls_states: Mapping[str, str]) -> np.ndarray:
+    """(K,) uint8 BevClass of every strip under ``tls_states`` (see :func:`state_class`); the
+    returned array is shared with later calls: read it, do not write it."""
+    memo = strips._memo.get("last")
+    if memo is not None and memo[0] == tls_states:
+        return memo[1]
+    if not all(strips.links):  # a strip without links (never made by light_strips): one by one
+        return np.array([state_class(tls_states, links) for links in strips.links], dtype=np.uint8)
+    tls_ids, link_tls, link_index, first = strips._link_table()
+    states = [tls_states.get(t) or "" for t in tls_ids]
+    length = np.array([len(state) for state in states], dtype=np.int64)
+    chars = np.frombuffer("".join(states).encode("latin-1", "replace"), dtype=np.uint8)  # one byte per char
+    rank = np.zeros(len(link_tls), np.uint8)
+    ok = link_index < length[link_tls]  # a link past its light's state string shows nothing
+    rank[ok] = _CHAR_RANK[chars[(np.cumsum(length) - length)[link_tls[ok]] + link_index[ok]]]
+    classes = _RANK_CLASS[np.maximum.reduceat(rank, first)]
+    strips._memo["last"] = (dict(tls_states), classes)
+    return classes
