@@ -117,7 +117,7 @@ class StopAfterFirstRoute(Callback):
 def test_a_suite_drives_to_one_summary_and_resumes(two_towns, tmp_path):
     """Both sumocfgs' routes in one run folder: a record each naming its sumocfg, one global
     summary over both; a run stopped after its first route resumes to the same reports, and
-    --workers 2 (each job process loading the part it is handed) gives them too."""
+    --workers 2 and --ray (each job process or actor loading the part it is handed) give them too."""
     from ctxdrive_sumo.agents.loader import create_agent
     from ctxdrive_sumo.cli.evaluate import load_runset, parse_options
     from ctxdrive_sumo.evaluation import evaluate
@@ -144,7 +144,15 @@ def test_a_suite_drives_to_one_summary_and_resumes(two_towns, tmp_path):
     assert main([*args, "--out", str(stopped), "--resume"]) == 0
     parallel = tmp_path / "parallel"
     assert main([*args, "--out", str(parallel), "--workers", "2"]) == 0
-    for out in (stopped, parallel):
+    outs = [stopped, parallel]
+    try:
+        import ray  # noqa: F401  (the test extra installs it where a wheel exists)
+    except ImportError:
+        pass
+    else:  # --ray: the actors load the suite's parts as the job processes do
+        outs.append(tmp_path / "ray")
+        assert main([*args, "--out", str(outs[-1]), "--ray", "--workers", "2"]) == 0
+    for out in outs:
         assert rows_of(out) == rows
         assert (out / "summary.csv").read_text() == (whole / "summary.csv").read_text()
 
