@@ -19,6 +19,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Mapping
 
+import numba
 import numpy as np
 
 from ctxdrive_sumo.sensors.classes import BevClass
@@ -141,15 +142,32 @@ def all_strip_classes(strips: LightStrips, tls_states: Mapping[str, str]) -> np.
     memo = strips._memo.get("last")
     if memo is not None and memo[0] == tls_states:
         return memo[1]
-    if not all(strips.links):  # a strip without links (never made by light_strips): one by one
-        return np.array([state_class(tls_states, links) for links in strips.links], dtype=np.uint8)
     tls_ids, link_tls, link_index, first = strips._link_table()
     states = [tls_states.get(t) or "" for t in tls_ids]
     length = np.array([len(state) for state in states], dtype=np.int64)
     chars = np.frombuffer("".join(states).encode("latin-1", "replace"), dtype=np.uint8)  # one byte per char
-    rank = np.zeros(len(link_tls), np.uint8)
-    ok = link_index < length[link_tls]  # a link past its light's state string shows nothing
-    rank[ok] = _CHAR_RANK[chars[(np.cumsum(length) - length)[link_tls[ok]] + link_index[ok]]]
-    classes = _RANK_CLASS[np.maximum.reduceat(rank, first)]
+    classes = _link_classes(chars, length, link_tls, link_index, first, _CHAR_RANK, _RANK_CLASS)
     strips._memo["last"] = (dict(tls_states), classes)
     return classes
+
+
+@numba.njit(cache=True, nogil=True)
+def _link_classes(chars: np.ndarray, length: np.ndarray, link_tls: np.ndarray, link_index: np.ndarray,
+                  first: np.ndarray, char_rank: np.ndarray, rank_class: np.ndarray) -> np.ndarray:
+    """(K,) uint8 class of each strip: of its links (``first[k]`` on, up to the next strip's), the
+    most restrictive state char; ``chars``: the lights' state strings one after the other, light t
+    ``length[t]`` chars long.  A link past its light's string shows nothing."""
+    offset = np.empty(len(length), np.int64)
+    total = 0
+    for t in range(len(length)):
+        offset[t], total = total, total + length[t]
+    out = np.zeros(len(first), np.uint8)
+    for s in range(len(first)):
+        end = first[s + 1] if s + 1 < len(first) else len(link_tls)
+        best = 0
+        for k in range(first[s], end):
+            t, i = link_tls[k], link_index[k]
+            if i < length[t]:
+                best = max(best, char_rank[chars[offset[t] + i]])
+        out[s] = rank_class[best]
+    return out
