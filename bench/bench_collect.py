@@ -3,6 +3,7 @@
     python bench/bench_collect.py                                    # town01_train_short route 0
     python bench/bench_collect.py scenarios/town05_short.sumocfg --route-id 1 --repeats 3
     python bench/bench_collect.py --data DATA_DIR --samples 150    # the loader alone, on collected data
+    python bench/bench_collect.py --data DATA_DIR --stages         # where a frame set's CPU time goes
 
 The loader alone on a data folder also compares two versions of the code side by side:
 alternate ``PYTHONPATH=OLD_CHECKOUT python bench/bench_collect.py --data DATA_DIR --seed R`` with
@@ -122,6 +123,69 @@ def loader_rates(data: Path, samples: int, seed: int = 0) -> dict[str, tuple[flo
     return {label: (samples / wall[label], samples / cpu[label]) for label in labels}
 
 
+def loader_stages(data: Path, samples: int, seed: int = 0) -> dict[str, float]:
+    """CPU ms per frame set (one core) of each step of the loader's render path, on random frames of
+    the first route: the steps of ``SensorSuite.render`` and ``render_cameras`` called one by one."""
+    import numba
+
+    from ctxdrive_sumo.collect import SceneLogDataset
+    from ctxdrive_sumo.sensors import camera_render as cr
+    from ctxdrive_sumo.sensors.bev import bev_ground, draw_actors, draw_lights
+    from ctxdrive_sumo.sensors.camera import HAZE
+    from ctxdrive_sumo.sensors.cull import cull_and_sort
+    cv2.setNumThreads(1)
+    numba.set_num_threads(1)
+    ds = SceneLogDataset([data], include_failed=True)
+    frames = [k for r, k in (ds.route_and_frame(i) for i in range(len(ds))) if r == 0]
+    order = np.random.default_rng(seed).choice(frames, size=samples).tolist()
+    suite, log, step = ds.suite(0), ds._logs[0], float(ds.meta[0]["step_length_s"])
+    cs, views, outputs, bev = suite._camera, suite._views, suite._camera_outputs, suite._bev
+    spent: dict[str, float] = {}
+
+    def lap(label: str, t0: float) -> float:
+        t = time.process_time()
+        spent[label] = spent.get(label, 0.0) + t - t0
+        return t
+
+    for n, k in enumerate([*order[:10], *order]):
+        if n == 10:
+            spent.clear()  # the first ten warm up
+        t = time.process_time()
+        snap = log.snapshot(k, step)
+        t = lap("snapshot from the log", t)
+        m, image = bev_ground(bev, snap.ego.xy, snap.ego.yaw, suite.config.bev)
+        t = lap("BEV static warp", t)
+        draw_lights(image, bev, snap, m, suite.config.bev)
+        t = lap("BEV light strips", t)
+        draw_actors(image, snap, m, suite.config.bev)
+        t = lap("BEV actor boxes", t)
+        far = max(views[c].cfg.far_m for c in outputs)
+        faces = cr.frame_faces(cs, snap, far + 5.0)
+        t = lap("camera face list", t)
+        grounds = {}
+        for name, kinds in outputs.items():
+            pose = cr.camera_pose(views[name].cfg, snap.ego.xy, snap.ego.z, snap.ego.yaw)
+            t = lap("camera poses", t)
+            grounds[name] = pose, cr._ground(cs, views[name], pose, snap.ego.z, kinds)
+            t = lap("ground warps, sky, haze", t)
+        first = views[next(iter(outputs))].cfg
+        order_, rgba, plane_d = cull_and_sort(cs.buffer.grid, faces.centre, faces.radius, faces.normal, faces.bias,
+                                              faces.rgb, grounds[next(iter(outputs))][0].pos, first.far_m,
+                                              first.fog_start_m, HAZE)
+        t = lap("cull and painter's sort", t)
+        for name in outputs:
+            cfg, (pose, out) = views[name].cfg, grounds[name]
+            cx, cy = cfg.principal_px
+            cr.paint_faces(faces.verts, faces.start, faces.convex, order_, rgba.view(np.uint32)[:, 0], faces.cls,
+                           faces.normal, plane_d, faces.centre, faces.radius, views[name].frustum, pose.rot, pose.pos,
+                           cfg.focal_px, cx, cy, cfg.near_m, cfg.max_depth_m, out["rgb"].view(np.uint32)[..., 0],
+                           cr._NO_CLS, cr._NO_DEPTH, True, False, False)
+            t = lap("painter", t)
+            cv2.cvtColor(out["rgb"], cv2.COLOR_RGBA2RGB)
+            t = lap("RGBA to RGB", t)
+    return {label: 1e3 * v / samples for label, v in spent.items()}
+
+
 def _print_rates(rates: dict[str, tuple[float, float]], indent: str = "") -> None:
     for label, (per_wall, per_cpu) in rates.items():
         print(f"{indent}loader, one core, {label:<38} {per_wall:8.1f} /s ({per_cpu:.1f} /s of CPU time)")
@@ -135,7 +199,14 @@ def main(argv=None) -> None:
     p.add_argument("--samples", type=int, default=300, help="loader samples per measurement")
     p.add_argument("--data", type=Path, help="only the loader, on this sumo-collect folder (nothing driven)")
     p.add_argument("--seed", type=int, default=0, help="which random frames the loader samples")
+    p.add_argument("--stages", action="store_true", help="with --data: CPU ms per frame set of each render step")
     a = p.parse_args(argv)
+    if a.data is not None and a.stages:
+        stages = loader_stages(a.data, a.samples, a.seed)
+        for label, ms in stages.items():
+            print(f"{label:<28} {ms:6.3f} ms")
+        print(f"{'sum':<28} {sum(stages.values()):6.3f} ms CPU per frame set ({1e3 / sum(stages.values()):.0f}/s)")
+        return
     if a.data is not None:
         _print_rates(loader_rates(a.data, a.samples, a.seed))
         return
