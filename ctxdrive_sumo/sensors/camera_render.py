@@ -106,7 +106,8 @@ def render_cameras(static: CameraStatic, views: Mapping[str, CameraView], snapsh
                    outputs: Mapping[str, frozenset[str]]) -> dict[str, dict[str, np.ndarray]]:
     """Render the cameras named in ``outputs`` (camera name -> requested outputs): name -> {'rgb':
     (H, W, 3) uint8, 'semantic': (H, W) uint8, 'depth': (H, W) float32 m}, only the requested keys.
-    A pure function of its arguments."""
+    The images depend on the arguments alone; the face list and the RGBA canvases in ``static`` are
+    scratch reused from call to call, so one caller at a time."""
     if not outputs:
         return {}
     far = max(views[name].cfg.far_m for name in outputs)

@@ -7,8 +7,8 @@ the config (default ``left``, ``front``, ``right``): ``"rgb_c"`` ((H, W, 3) uint
 The static raster is built (or read from the cache) once, at construction; an
 unrequested sensor costs nothing per frame.  Rendering is single-threaded Python +
 OpenCV + numba; to measure one core, call ``cv2.setNumThreads(1)`` in the program (this
-module never changes process-wide settings).  A suite reuses its face buffer from frame
-to frame: use one suite per thread.
+module never changes process-wide settings).  A suite reuses its face buffer, its cameras'
+canvases and the last light-strip classes from frame to frame: use one suite per thread.
 """
 
 from __future__ import annotations
