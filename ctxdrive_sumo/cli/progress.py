@@ -19,8 +19,8 @@ class ProgressCallback(Callback):
     when ``stream`` is a terminal unless ``force`` is set.
     """
 
-    def __init__(self, stream: TextIO = sys.stderr, every_s: float = 0.2, force: bool = False):
-        self.stream = stream
+    def __init__(self, stream: TextIO | None = None, every_s: float = 0.2, force: bool = False):
+        stream = self.stream = stream if stream is not None else sys.stderr  # sys.stderr of now, not of import
         self.every_s = every_s
         self.enabled = force or (hasattr(stream, "isatty") and stream.isatty())
         self._last = 0.0
