@@ -167,13 +167,13 @@ def _evaluate_parallel(opts, runset: RunSet, run: RunInfo, runs: dict[str, RunIn
     callbacks run here.  The agent is built in the job processes only: the first one set up tells
     the report writer its sensors.  A suite's other sumocfgs go to the job processes as ``parts``;
     a model the processes share is served from here (``_shared_model``)."""
-    from ctxdrive_sumo.jobs import EvalJobSetup, run_routes_parallel, torch_threads
+    from ctxdrive_sumo.jobs import EvalJobSetup, job_threads, run_routes_parallel
     first, others = runset.parts[0], runset.parts[1:]
     server = _shared_model(opts, workers)
     setup = EvalJobSetup(scenario_cfg=first.scenario.cfg_path, routes_path=first.scenario.routes_path,
                          run=runs[first.plans[0].route_id], agent_spec=opts.agent, agent_config=opts.agent_config,
                          episode=config, video_dir=run.out_dir / "videos" if opts.video else None,
-                         torch_threads=torch_threads(workers),
+                         threads=job_threads(workers),
                          parts=tuple((runs[p.plans[0].route_id], p.scenario.routes_path,
                                       tuple(plan.route_id for plan in p.plans)) for p in others),
                          shared_model=server.address if server is not None else None)

@@ -85,8 +85,9 @@ def check_job_options(workers: int, ray: str | None) -> None:
         check_workers(workers)
 
 
-def torch_threads(workers: int) -> int:
-    """Torch intra-op threads per job process: the cores shared out, at least one."""
+def job_threads(workers: int) -> int:
+    """Threads per job process for torch and OpenCV: the cores shared out, at least one (OpenCV's
+    warps and torch would otherwise each start a thread per core in every process)."""
     return max(1, usable_cores() // workers)
 
 
@@ -122,7 +123,7 @@ class EvalJobSetup:
     agent_config: str | None
     episode: EpisodeConfig
     video_dir: Path | None = None
-    torch_threads: int = 1
+    threads: int = 1  # torch and OpenCV threads of the process (job_threads)
     #: a suite's other sumocfgs (``ctxdrive_sumo.suite``), each as (the RunInfo its records carry, whose
     #: ``scenario_path`` is the sumocfg; its route file; its route ids): a job on one of those ids is
     #: driven there, on the scenario and world loaded when a job first needs them
@@ -173,7 +174,7 @@ class _EvalJobRunner(_JobRunner):
         if setup.shared_model is not None:
             set_process_model(connect(setup.shared_model))
         self.agent = create_agent(setup.agent_spec, setup.agent_config)
-        _limit_torch_threads(setup.torch_threads)
+        _limit_threads(setup.threads)
         self._sensor_names = list(getattr(self.agent, "sensors", lambda: [])())
         self._sensor_config = getattr(self.agent, "sensor_config", lambda: None)() if self._sensor_names else None
         self.sensor_suite = self._make_sensors(self.world)
@@ -232,6 +233,7 @@ class CollectJobSetup:
     meta: Any  # the dataset-level fields of every route's meta.json
     noise: float = 0.0  # --noise: the probability per second of a noise burst
     render_horizon: int | None = None  # --render: the future waypoints per label
+    threads: int = 1  # OpenCV threads of the process (job_threads; --render draws images)
 
     def build(self) -> "_CollectJobRunner":
         return _CollectJobRunner(self)
@@ -244,6 +246,7 @@ class _CollectJobRunner(_JobRunner):
         from ctxdrive_sumo.collect.noise import CollectionDriver, NoiseConfig
         from ctxdrive_sumo.collect.recorder import SceneRecorder, route_folder_name
         super().__init__(setup.scenario_cfg, None, setup.run, setup.episode)
+        _limit_threads(setup.threads)
         self.driver = CollectionDriver(noise=NoiseConfig(setup.noise))
         render = None
         if setup.render_horizon is not None:
@@ -264,7 +267,9 @@ class _CollectJobRunner(_JobRunner):
         pass
 
 
-def _limit_torch_threads(threads: int) -> None:
+def _limit_threads(threads: int) -> None:
+    import cv2
+    cv2.setNumThreads(threads)
     torch = sys.modules.get("torch")  # only where the agent brought torch in
     if torch is not None:
         torch.set_num_threads(threads)

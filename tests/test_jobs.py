@@ -158,28 +158,29 @@ from ctxdrive_sumo.agents.expert import ExpertAgent
 
 
 class ThreadsAgent(ExpertAgent):
-    """The expert, writing its process's torch thread count when a route starts."""
+    """The expert, writing its process's torch and OpenCV thread counts when a route starts."""
 
     def setup(self, config_path):
         self.folder = Path(config_path).parent
 
     def set_route(self, route):
-        (self.folder / f"threads_{os.getpid()}.txt").write_text(str(torch.get_num_threads()))
+        import cv2
+        (self.folder / f"threads_{os.getpid()}.txt").write_text(f"{torch.get_num_threads()} {cv2.getNumThreads()}")
         super().set_route(route)
 '''
 
 
-def test_job_processes_share_the_cores_among_torch_threads(tmp_path):
+def test_job_processes_share_the_cores_among_torch_and_opencv_threads(tmp_path):
     pytest.importorskip("torch")
-    from ctxdrive_sumo.jobs import torch_threads
+    from ctxdrive_sumo.jobs import job_threads
     agent = tmp_path / "threads_agent.py"
     agent.write_text(TORCH_AGENT)
     config = tmp_path / "agent.cfg"
     config.write_text("")
     assert main([str(SHORT), "--route-ids", "1,2", "--max-ticks", "20", "-q", "--out", str(tmp_path / "run"),
                  "--workers", "2", "--agent", f"{agent}:ThreadsAgent", "--agent-config", str(config)]) == 0
-    counts = [int(p.read_text()) for p in tmp_path.glob("threads_*.txt")]
-    assert counts and set(counts) == {torch_threads(2)}
+    counts = [tuple(map(int, p.read_text().split())) for p in tmp_path.glob("threads_*.txt")]
+    assert counts and set(counts) == {(job_threads(2), job_threads(2))}
 
 
 KILLING_AGENT = '''

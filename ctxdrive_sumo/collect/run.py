@@ -205,10 +205,11 @@ def _collect_parallel(opts: CollectOptions, scenario, world, plans, run, config,
     """The routes of one scenario driven and recorded by ``opts.workers`` job processes (jobs.py), or
     Ray actors with ``opts.ray``; ``extra_callbacks`` and the progress see each route as it ends."""
     from ctxdrive_sumo.cli.progress import ProgressCallback
-    from ctxdrive_sumo.jobs import CollectJobSetup, run_routes_parallel
+    from ctxdrive_sumo.jobs import CollectJobSetup, job_threads, run_routes_parallel
     setup = CollectJobSetup(scenario_cfg=scenario.cfg_path, run=run, episode=config, scenario_dir=scenario_dir,
                             every_ticks=every, meta=meta, noise=opts.noise,
-                            render_horizon=opts.horizon if opts.render else None)
+                            render_horizon=opts.horizon if opts.render else None,
+                            threads=job_threads(opts.workers))
     callbacks = [*extra_callbacks, *(() if opts.quiet else (ProgressCallback(),))]
     try:
         results = run_routes_parallel(run, world, plans, setup, opts.workers, callbacks, done,
