@@ -158,7 +158,10 @@ def _shared_model(opts, workers: int):
     if factory is None:
         return None
     from ctxdrive_sumo.inference import InferenceServer
-    return InferenceServer(factory)
+    try:
+        return InferenceServer(factory)
+    except RuntimeError as exc:  # the factory raised in the server process (a bad checkpoint, no memory)
+        raise AgentError(f"agent {opts.agent!r}: {exc}") from None
 
 
 def _evaluate_parallel(opts, runset: RunSet, run: RunInfo, runs: dict[str, RunInfo], config, callbacks, done,

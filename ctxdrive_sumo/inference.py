@@ -141,9 +141,14 @@ def _accept_forever(listener: Listener, arrived: queue.SimpleQueue, wake) -> Non
 def serve(factory: Callable[[], Callable[[Arrays], Arrays]], address: ServerAddress, control, ready,
           max_wait_ms: float, max_batch: int) -> None:
     """The server process: build the model, listen, answer batches until ``control`` says stop;
-    then send (requests, forwards) on ``control``."""
+    then send (requests, forwards) on ``control``.  A factory that raises is reported on ``ready``
+    (its one-line text instead of True), and the process ends."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the driver ends it
-    model = factory()
+    try:
+        model = factory()
+    except Exception as exc:
+        ready.send(f"{type(exc).__name__}: {exc}")
+        return
     clients: list = []
     arrived: queue.SimpleQueue = queue.SimpleQueue()
     wake, wake_end = multiprocessing.Pipe(duplex=False)
@@ -184,9 +189,10 @@ class InferenceServer:
         server_control.close()
         server_ready.close()
         self.requests = self.forwards = 0  # what it answered, known once it has ended
-        if not ready.poll(start_timeout_s) or not _recv_or_none(ready):
+        started = _recv_or_none(ready) if ready.poll(start_timeout_s) else None
+        if started is not True:
             code = self.close()
-            raise RuntimeError(f"the inference server did not start (exit code {code})")
+            raise RuntimeError(f"the shared model did not start: {started or f'exit code {code}'}")
 
     def close(self, timeout_s: float = 60.0) -> int | None:
         """Stop the server and wait for it (then terminate it); returns its exit code and fills in

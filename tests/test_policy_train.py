@@ -196,10 +196,14 @@ def test_job_processes_share_one_network(bev_run, straight_net, tmp_path, capsys
     for alone, served in zip(rows[False], rows[True]):
         assert alone["status"] == served["status"] != "Failed - Agent crashed", served.get("error")
         assert abs(float(alone["route_completion"]) - float(served["route_completion"])) < 1.0
-    bad = tmp_path / "agent_bad.json"
-    bad.write_text(json.dumps({"checkpoint": str(bev_run / "straight" / "best.pt"), "shared_model": "yes"}))
-    assert sumo_eval([str(cfg), "--agent", "policy", "--checkpoint", str(bad), "--workers", "2",
-                      "--out", str(tmp_path / "run_bad"), "-q"]) == 2
-    err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and "agent_bad.json" in err[0] and "shared_model" in err[0], err
-    assert not (tmp_path / "run_bad" / "results.json").exists()
+    # a bad value, or a checkpoint the server cannot load: one line, exit 2, nothing written
+    (tmp_path / "foreign.pt").write_bytes(b"not a checkpoint")
+    for name, ckpt, shared, words in (("bad_value", bev_run / "straight" / "best.pt", "yes", "shared_model"),
+                                      ("bad_ckpt", tmp_path / "foreign.pt", True, "not a readable checkpoint")):
+        bad = tmp_path / f"agent_{name}.json"
+        bad.write_text(json.dumps({"checkpoint": str(ckpt), "shared_model": shared}))
+        assert sumo_eval([str(cfg), "--agent", "policy", "--checkpoint", str(bad), "--workers", "2",
+                          "--out", str(tmp_path / f"run_{name}"), "-q"]) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and words in err[0], err
+        assert not (tmp_path / f"run_{name}" / "results.json").exists()
