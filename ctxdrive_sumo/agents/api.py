@@ -9,6 +9,9 @@ A plug-in is a class with::
     set_route(route)          at the start of each route: the sparse plan (GPS + world + commands)
     run_step(obs) -> Control  every tick (20 Hz)
     destroy()                 once, at the end
+    shared_model(config_path, workers)   optional classmethod: with --workers N, a picklable factory
+                              of one model for every job process (``ctxdrive_sumo.inference``;
+                              each process then finds it with ``inference.process_model()``), or None
 
 Plug-ins never import libsumo.  Frames: world = SUMO network frame (x east, y north, m);
 ego frame = x forward, y left, m, origin at the ego's box centre.
