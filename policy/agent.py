@@ -37,7 +37,8 @@ from ctxdrive_sumo.errors import AgentError, UserError
 from ctxdrive_sumo.inference import process_model
 from ctxdrive_sumo.sensors.config import SensorConfig
 from ctxdrive_policy.checkpoint import Checkpoint, load_checkpoint
-from ctxdrive_policy.train import default_threads
+from ctxdrive_policy.data import model_inputs
+from ctxdrive_policy.train import default_threads, pick_device
 from ctxdrive_policy.unblock import Unblocker, UnblockConfig, bev_clear_ahead
 
 
@@ -63,19 +64,19 @@ class NetworkRunner:
         except UserError as exc:
             raise AgentError(str(exc)) from None
         self.sensors = tuple(ckpt.model_config.sensors)
-        self.device = torch.device(device or ("cuda" if torch.cuda.is_available() else "cpu"))
+        self.device = torch.device(device) if device else pick_device()
         torch.set_num_threads(default_threads(1))
         self.model = model.to(self.device).eval()
 
     def __call__(self, inputs: Mapping[str, np.ndarray]) -> dict[str, np.ndarray]:
-        sensors = {}
+        sensors = {}  # the training batch's axes (cameras channel-first, as a view), converted as training converts it
         for name in self.sensors:
             t = torch.from_numpy(np.ascontiguousarray(inputs[name]))
-            sensors[name] = (t.long() if name == "bev" else t.permute(0, 3, 1, 2).float().div_(255.0)).to(self.device)
-        speed = torch.as_tensor(inputs["speed_mps"], dtype=torch.float32, device=self.device)
-        target = torch.as_tensor(inputs["target_point"], dtype=torch.float32, device=self.device)
+            sensors[name] = t if name == "bev" else t.permute(0, 3, 1, 2)
+        batch = {"sensors": sensors, "speed_mps": torch.as_tensor(inputs["speed_mps"], dtype=torch.float32),
+                 "target_point": torch.as_tensor(inputs["target_point"], dtype=torch.float32)}
         with torch.inference_mode():
-            return {"waypoints": self.model(sensors, speed, target).cpu().numpy()}
+            return {"waypoints": self.model(*model_inputs(batch, self.device)).cpu().numpy()}
 
 
 def _read_config(config_path: str | None) -> tuple[Path, dict]:
