@@ -273,3 +273,36 @@ def test_camera_config_checks():
     assert cam.principal_px == (128.0, 128.0)
     r = CameraConfig("left", 60.0).rotation_cam_from_ego
     np.testing.assert_allclose(r[2], [0.5, math.sqrt(3) / 2, 0.0], atol=1e-12)  # looks forward-left
+
+
+def test_extruded_walls_tile_the_outline_in_pieces_facing_out():
+    from ctxdrive_sumo.sensors.scene import MAX_FACE_M, obstacle_faces
+    from ctxdrive_sumo.world.map import Obstacle
+
+    square = [(0.0, 0.0), (20.0, 0.0), (20.0, 5.0), (0.0, 5.0)]  # 20 m x 5 m, counter-clockwise
+    cw_closed = np.array([*square[::-1], square[-1]])  # the same, clockwise and closed
+    sides = [obstacle_faces((Obstacle("b", "building", np.array(fp), 1.0, 10.0),))[0] for fp in (square, cw_closed)]
+    for a in sides[1:]:  # orientation and a closing vertex change nothing
+        assert np.array_equal(a.verts, sides[0].verts) and np.array_equal(a.normal, sides[0].normal)
+    walls = sides[0]
+    walls = type(walls)(*(getattr(walls, f)[:-1] for f in ("verts", "normal", "centre", "radius", "rgb", "cls")))
+    assert len(walls) == 3 + 1 + 3 + 1  # 20 m sides in three pieces, 5 m sides in one; the top follows
+    bottom = walls.verts[:, :2, :2]
+    length = np.linalg.norm(bottom[:, 1] - bottom[:, 0], axis=1)
+    assert np.all(length <= MAX_FACE_M) and length.sum() == pytest.approx(50.0)
+    assert np.allclose(bottom[1:, 0], bottom[:-1, 1]) and np.allclose(bottom[0, 0], bottom[-1, 1])  # one loop
+    assert np.all(walls.verts[:, :2, 2] == 1.0) and np.all(walls.verts[:, 2:, 2] == 11.0)
+    outward = walls.centre[:, :2] - (10.0, 2.5)
+    assert np.all(np.einsum("ij,ij->i", walls.normal[:, :2], outward) > 0)
+
+
+def test_ground_texture_is_the_class_colour_plus_a_tiled_noise(empty_world):
+    from ctxdrive_sumo.sensors.camera import GROUND_RGB, ground_texture
+
+    raster = SensorSuite(empty_world, ["bev"], NO_CACHE).raster
+    tex = ground_texture(raster)
+    assert tex.shape == (*raster.classes.shape, 4) and tex.dtype == np.uint8 and np.all(tex[..., 3] == 255)
+    noise = tex[..., :3].astype(int) - GROUND_RGB[raster.classes]
+    assert np.all(noise == noise[..., :1]) and 0 < np.abs(noise).max() <= 20  # one grey noise per pixel
+    assert np.array_equal(noise[256:512, 256:512], noise[:256, :256])  # world-fixed, in 256-pixel tiles
+    assert np.array_equal(ground_texture(raster), tex)

@@ -27,6 +27,7 @@ import math
 from dataclasses import dataclass, field
 
 import cv2
+import numba
 import numpy as np
 
 from ctxdrive_sumo.sensors.config import CameraConfig
@@ -47,15 +48,32 @@ GROUND_RGB = np.array([TERRAIN, (0, 0, 0), (225, 225, 215), (78, 78, 82), (160, 
 
 
 def ground_texture(raster: StaticRaster, seed: int = 7) -> np.ndarray:
-    """(H, W, 3) uint8 RGB ground texture of a class raster, with deterministic world-fixed noise."""
+    """(H, W, 4) uint8 RGBA ground texture (alpha 255) of a class raster: each class's colour
+    plus deterministic world-fixed noise (one 256 x 256 tile, repeated), clipped to 0..255."""
     rng = np.random.default_rng(seed)
     white = np.pad(rng.normal(0.0, 1.0, (256, 256)).astype(np.float32), 16, mode="wrap")
     tile = cv2.GaussianBlur(white, (0, 0), 3.0)[16:-16, 16:-16]  # seamless: blurred with wrap-around
     tile = 6.0 * tile / max(float(np.abs(tile).max()), 1e-6) + rng.normal(0.0, 2.0, (256, 256))
-    h, w = raster.classes.shape
-    noise = np.tile(tile.astype(np.int16), (h // 256 + 1, w // 256 + 1))[:h, :w]
-    tex = GROUND_RGB[raster.classes] + noise[..., None]
-    return np.clip(tex, 0, 255).astype(np.uint8)
+    noise = tile.astype(np.int16)
+    lo = int(noise.min())
+    values = np.arange(lo, int(noise.max()) + 1, dtype=np.int16)  # every noise value that occurs
+    rgba = np.full((len(GROUND_RGB), len(values), 4), 255, np.uint8)  # class, noise - lo -> RGBA
+    rgba[..., :3] = np.clip(GROUND_RGB[:, None, :] + values[None, :, None], 0, 255)
+    out = np.empty((*raster.classes.shape, 4), np.uint8)
+    _paint_texture(raster.classes, rgba.view(np.uint32)[..., 0], (noise - lo).astype(np.intp), out.view(np.uint32)[..., 0])
+    return out
+
+
+@numba.njit(cache=True, nogil=True)
+def _paint_texture(classes: np.ndarray, words: np.ndarray, tile: np.ndarray, out: np.ndarray) -> None:
+    """out[v, u] = words[classes[v, u], tile[v mod th, u mod tw]]: the texture as one table lookup a
+    pixel (a town's texture has ~50 million pixels; numpy's temporaries took seconds)."""
+    th, tw = tile.shape
+    for v in range(classes.shape[0]):
+        row = tile[v % th]
+        for u0 in range(0, classes.shape[1], tw):
+            for du in range(min(tw, classes.shape[1] - u0)):
+                out[v, u0 + du] = words[classes[v, u0 + du], row[du]]
 
 
 #: coarsest mip level of the ground texture (level L has 2**L times the raster's metres per pixel).
@@ -66,14 +84,13 @@ MAX_MIP_LEVEL = 1
 
 def texture_pyramid(texture: np.ndarray, world_from_px: np.ndarray,
                     levels: int = MAX_MIP_LEVEL) -> tuple[tuple[np.ndarray, np.ndarray], ...]:
-    """Mip levels 0..levels of the (H, W, 3) ground texture, each (RGBA image (alpha 255), (3, 3)
-    its pixel (u, v, 1) -> world).
+    """Mip levels 0..levels of the (H, W, 4) RGBA ground texture, each (RGBA image, (3, 3) its
+    pixel (u, v, 1) -> world).
 
     Level L is the texture area-averaged by 2**L: far ground rows sample it instead of the
     full-resolution texture, which both removes the aliasing of a minified texture and keeps
-    the warp's memory reads local (the full texture of a town is over 100 MB).  The levels are
-    averaged in RGB and only then given their alpha channel, so their colours are those of the
-    RGB pyramid; a bilinear warp treats every channel alike.
+    the warp's memory reads local (the full texture of a town is over 100 MB).  The area
+    average treats every channel alike, so the alpha channel stays 255.
     """
     out = [(texture, world_from_px)]
     h0, w0 = texture.shape[:2]
@@ -83,7 +100,7 @@ def texture_pyramid(texture: np.ndarray, world_from_px: np.ndarray,
         sx, sy = w0 / img.shape[1], h0 / img.shape[0]  # level pixel centre (u + 0.5) s - 0.5 in level-0 pixels
         to_level0 = np.array([[sx, 0.0, 0.5 * sx - 0.5], [0.0, sy, 0.5 * sy - 0.5], [0.0, 0.0, 1.0]])
         out.append((img, world_from_px @ to_level0))
-    return tuple((cv2.cvtColor(img, cv2.COLOR_RGB2RGBA), m) for img, m in out)
+    return tuple(out)
 
 
 def mip_bands(depth_per_row: np.ndarray, v0: int, focal_px: float, m_per_px: float,

@@ -107,20 +107,26 @@ def id_colours(idents, palette: np.ndarray) -> np.ndarray:
 
 # ---------------------------------------------------------------------------------- prisms
 def _ccw(footprint: np.ndarray) -> np.ndarray:
+    """The footprint's ring (n, 2), counter-clockwise, without a closing vertex that repeats the first."""
     fp = np.asarray(footprint, dtype=np.float64)[:, :2]
-    if len(fp) > 3 and np.allclose(fp[0], fp[-1]):
-        fp = fp[:-1]
-    area2 = np.sum(fp[:, 0] * np.roll(fp[:, 1], -1) - np.roll(fp[:, 0], -1) * fp[:, 1])
+    if len(fp) > 3 and all(abs(a - b) <= 1e-8 + 1e-5 * abs(b) for a, b in zip(fp[0].tolist(), fp[-1].tolist())):
+        fp = fp[:-1]  # closed ring (the test of np.allclose, on two floats)
+    nxt = np.concatenate([fp[1:], fp[:1]])
+    area2 = np.sum(fp[:, 0] * nxt[:, 1] - nxt[:, 0] * fp[:, 1])
     return fp[::-1].copy() if area2 < 0 else fp
 
 
-def _subdivide(ring: np.ndarray, max_edge_m: float) -> np.ndarray:
-    """The closed ring (n, 2) with extra vertices so that no edge is longer than ``max_edge_m``."""
-    out = []
-    for a, b in zip(ring, np.roll(ring, -1, axis=0)):
-        k = max(1, int(np.ceil(np.hypot(*(b - a)) / max_edge_m)))
-        out.append(a + np.linspace(0.0, 1.0, k, endpoint=False)[:, None] * (b - a))
-    return np.concatenate(out)
+def _subdivide(rings: list[np.ndarray], max_edge_m: float) -> tuple[np.ndarray, np.ndarray]:
+    """Closed rings (n_i, 2) with extra vertices so that no edge is longer than ``max_edge_m``: edge
+    a -> b in k = ceil(|b - a| / max_edge_m) pieces, at a + (j / k) (b - a), j = 0 .. k - 1.
+    Returns (all rings' vertices, concatenated, (M, 2); each vertex's ring index (M,))."""
+    pts = np.concatenate(rings)
+    ring_of = np.repeat(np.arange(len(rings)), [len(r) for r in rings])
+    edge = np.concatenate([np.concatenate([r[1:], r[:1]]) for r in rings]) - pts
+    k = np.maximum(1, np.ceil(np.hypot(edge[:, 0], edge[:, 1]) / max_edge_m)).astype(np.int64)
+    first = np.repeat(np.cumsum(k) - k, k)
+    t = (np.arange(len(first)) - first) * np.repeat(1.0 / k, k)  # as np.linspace(0, 1, k, endpoint=False)
+    return np.repeat(pts, k, axis=0) + t[:, None] * np.repeat(edge, k, axis=0), np.repeat(ring_of, k)
 
 
 def ring_sides(footprint: np.ndarray, z0: float, z1: float, rgb, cls: int) -> FaceSet:
@@ -129,37 +135,53 @@ def ring_sides(footprint: np.ndarray, z0: float, z1: float, rgb, cls: int) -> Fa
     Walls are cut into pieces of at most MAX_FACE_M, so that sorting faces by the
     distance of their centres (painter's algorithm) stays right next to long walls.
     """
-    fp = _subdivide(_ccw(footprint), MAX_FACE_M)
-    a, b = fp, np.roll(fp, -1, axis=0)
-    n = len(fp)
-    verts = np.stack([np.c_[a, np.full(n, z0)], np.c_[b, np.full(n, z0)], np.c_[b, np.full(n, z1)],
-                      np.c_[a, np.full(n, z1)]], axis=1)
+    return _prism_sides([_ccw(footprint)], [z0], [z1], [rgb], [cls])
+
+
+def _prism_sides(rings: list[np.ndarray], z0: list[float], z1: list[float], rgb: list, cls: list[int]) -> FaceSet:
+    """:func:`ring_sides` of many counter-clockwise rings (see :func:`_ccw`) at once, ring by ring."""
+    if not rings:
+        return empty_faces()
+    a, ring_of = _subdivide(rings, MAX_FACE_M)
+    last = np.r_[np.flatnonzero(np.diff(ring_of)), len(a) - 1]  # each ring's last vertex
+    b = np.roll(a, -1, axis=0)
+    b[last] = a[np.r_[0, last[:-1] + 1]]  # ... is followed by its ring's first
+    verts = np.empty((len(a), 4, 3))
+    verts[:, 0, :2], verts[:, 1, :2], verts[:, 2, :2], verts[:, 3, :2] = a, b, b, a
+    verts[:, :2, 2] = np.asarray(z0, float)[ring_of, None]
+    verts[:, 2:, 2] = np.asarray(z1, float)[ring_of, None]
     edge = b - a
-    normals = np.c_[edge[:, 1], -edge[:, 0], np.zeros(n)]
+    normals = np.c_[edge[:, 1], -edge[:, 0], np.zeros(len(a))]
     normals /= np.maximum(np.linalg.norm(normals, axis=1, keepdims=True), 1e-9)
-    return FaceSet.build(verts, normals, shade(np.tile(np.asarray(rgb, float), (n, 1)), normals), np.full(n, cls))
+    colours = np.asarray(rgb, float).reshape(-1, 3)[ring_of]
+    return FaceSet.build(verts, normals, shade(colours, normals), np.asarray(cls)[ring_of])
 
 
 def caps(footprints: list[np.ndarray], z1: list[float], rgb: list, classes: list[int],
          convex: bool = False) -> FaceSet:
     """Top faces of extruded footprints, padded to one vertex count (repeating the last vertex)."""
-    if not footprints:
+    return _caps([_ccw(fp) for fp in footprints], z1, rgb, classes, convex)
+
+
+def _caps(rings: list[np.ndarray], z1: list[float], rgb: list, classes: list[int], convex: bool) -> FaceSet:
+    """:func:`caps` of counter-clockwise rings (see :func:`_ccw`)."""
+    if not rings:
         return empty_faces(convex=convex)
-    rings = [_ccw(fp) for fp in footprints]
     k = max(len(r) for r in rings)
-    verts = np.stack([np.c_[np.vstack([r, np.repeat(r[-1:], k - len(r), axis=0)]), np.full(k, z)]
-                      for r, z in zip(rings, z1)])
+    verts = np.empty((len(rings), k, 3))
+    for face, r, z in zip(verts, rings, z1):
+        face[:len(r), :2], face[len(r):, :2], face[:, 2] = r, r[-1], z
     up = np.tile([0.0, 0.0, 1.0], (len(rings), 1))
     return FaceSet.build(verts, up, shade(np.asarray(rgb, float), up), classes, convex=convex)
 
 
-def _convex_quad(footprint: np.ndarray) -> bool:
-    """Whether a footprint is a convex quadrilateral."""
-    ring = _ccw(footprint)
+def _convex_quad(ring: np.ndarray) -> bool:
+    """Whether a counter-clockwise ring (see :func:`_ccw`) is a convex quadrilateral."""
     if len(ring) != 4:
         return False
-    edge = np.roll(ring, -1, axis=0) - ring
-    return bool(np.all(edge[:, 0] * np.roll(edge[:, 1], -1) - edge[:, 1] * np.roll(edge[:, 0], -1) > 0))
+    pts = ring.tolist()
+    edge = [(bx - ax, by - ay) for (ax, ay), (bx, by) in zip(pts, pts[1:] + pts[:1])]
+    return all(ex * fy - ey * fx > 0 for (ex, ey), (fx, fy) in zip(edge, edge[1:] + edge[:1]))
 
 
 # ---------------------------------------------------------------------------------- obstacles
@@ -186,11 +208,10 @@ def obstacle_faces(obstacles: tuple[Obstacle, ...]) -> tuple[FaceSet, FaceSet]:
     the footprint's centroid, lower 35 %) under a canopy (the footprint's rectangle,
     upper 70 %), both VEGETATION.
     """
-    sides, tops, top_z, top_rgb, top_cls = [], [], [], [], []
+    tops, top_z0, top_z, top_rgb, top_cls = [], [], [], [], []
 
     def add(fp, z0, z1, rgb, cls):
-        sides.append(ring_sides(fp, z0, z1, rgb, cls))
-        tops.append(fp), top_z.append(z1), top_rgb.append(rgb), top_cls.append(int(cls))
+        tops.append(_ccw(fp)), top_z0.append(z0), top_z.append(z1), top_rgb.append(rgb), top_cls.append(int(cls))
 
     for ob in obstacles:
         z0, z1 = ob.z_m, ob.z_m + ob.height_m
@@ -206,9 +227,9 @@ def obstacle_faces(obstacles: tuple[Obstacle, ...]) -> tuple[FaceSet, FaceSet]:
         add(fp, z0, z1, id_colour(ob.id, FACADES) if rgb is None else rgb, cls)
     quad = [_convex_quad(fp) for fp in tops]  # filled as convex faces, by the rule of the sides
     pick = [[i for i, q in enumerate(quad) if q == want] for want in (True, False)]
-    quad_tops, other_tops = (caps([tops[i] for i in idx], [top_z[i] for i in idx], [top_rgb[i] for i in idx],
+    quad_tops, other_tops = (_caps([tops[i] for i in idx], [top_z[i] for i in idx], [top_rgb[i] for i in idx],
                                   [top_cls[i] for i in idx], convex=want) for idx, want in zip(pick, (True, False)))
-    return FaceSet.concat(sides + [quad_tops]), other_tops
+    return FaceSet.concat([_prism_sides(tops, top_z0, top_z, top_rgb, top_cls), quad_tops]), other_tops
 
 
 # ---------------------------------------------------------------------------------- traffic lights
@@ -232,7 +253,7 @@ def light_structures(strips: LightStrips) -> tuple[FaceSet, Lamps]:
     """
     if not len(strips):
         return empty_faces(), Lamps(empty_faces(), np.zeros(0, int), np.zeros(0, int))
-    quads = []
+    rings, z0, z1, rgb, cls = [], [], [], [], []  # the heads, then per approach a pole and an arm
     lamp_verts, lamp_strip, lamp_slot = [], [], []
     hw, hd = HEAD_WIDTH_M / 2.0, HEAD_DEPTH_M / 2.0
     for i in range(len(strips)):
@@ -240,24 +261,27 @@ def light_structures(strips: LightStrips) -> tuple[FaceSet, Lamps]:
         z = strips.z_m[i]
         corners = np.array([c + h * hd + left * hw, c - h * hd + left * hw, c - h * hd - left * hw,
                             c + h * hd - left * hw])
-        quads.append(ring_sides(corners, z + HEAD_BOTTOM_M, z + HEAD_TOP_M, (30, 30, 30),
-                                CameraClass.TRAFFIC_LIGHT))
+        rings.append(_ccw(corners)), z0.append(z + HEAD_BOTTOM_M), z1.append(z + HEAD_TOP_M)
+        rgb.append((30, 30, 30)), cls.append(CameraClass.TRAFFIC_LIGHT)
         face = c - h * (hd + 0.02)
         for slot, lz in enumerate(LAMP_Z_M):
             s = LAMP_SIZE_M / 2.0
-            lamp_verts.append([np.r_[face - left * s, z + lz - s], np.r_[face + left * s, z + lz - s],
-                               np.r_[face + left * s, z + lz + s], np.r_[face - left * s, z + lz + s]])
+            lamp_verts.append([[*(face - left * s), z + lz - s], [*(face + left * s), z + lz - s],
+                               [*(face + left * s), z + lz + s], [*(face - left * s), z + lz + s]])
             lamp_strip.append(i), lamp_slot.append(slot)
     for edge in sorted(set(strips.edge_ids)):
-        quads.extend(_mast(strips, [i for i, e in enumerate(strips.edge_ids) if e == edge]))
+        for ring, bottom, top in _mast(strips, [i for i, e in enumerate(strips.edge_ids) if e == edge]):
+            rings.append(_ccw(ring)), z0.append(bottom), z1.append(top)
+            rgb.append((90, 90, 90)), cls.append(CameraClass.POLE)
     normals = -np.repeat(strips.heading, 3, axis=0)
     normals = np.c_[normals, np.zeros(len(normals))]
     lamps = FaceSet.build(lamp_verts, normals, np.tile(LAMP_OFF, (len(normals), 1)),
                           np.full(len(normals), CameraClass.TRAFFIC_LIGHT))
-    return FaceSet.concat(quads), Lamps(lamps, np.array(lamp_strip), np.array(lamp_slot))
+    return _prism_sides(rings, z0, z1, rgb, cls), Lamps(lamps, np.array(lamp_strip), np.array(lamp_slot))
 
 
-def _mast(strips: LightStrips, idx: list[int]) -> list[FaceSet]:
+def _mast(strips: LightStrips, idx: list[int]) -> list[tuple[np.ndarray, float, float]]:
+    """The pole and the arm of one approach's lights (strips ``idx``): (footprint, z0, z1) each."""
     left = strips.left[idx[0]]
     lateral = [(strips.stop_xy[i] @ left, i) for i in idx]
     right_i, left_i = min(lateral)[1], max(lateral)[1]
@@ -270,8 +294,7 @@ def _mast(strips: LightStrips, idx: list[int]) -> list[FaceSet]:
     tip = strips.stop_xy[left_i] + left * strips.half_width_m[left_i]
     a = 0.08
     arm = np.array([tip + h * a, base + h * a, base - h * a, tip - h * a])
-    return [ring_sides(pole, z, z + ARM_TOP_M, (90, 90, 90), CameraClass.POLE),
-            ring_sides(arm, z + HEAD_TOP_M, z + ARM_TOP_M, (90, 90, 90), CameraClass.POLE)]
+    return [(pole, z, z + ARM_TOP_M), (arm, z + HEAD_TOP_M, z + ARM_TOP_M)]
 
 
 _SLOT_CLASS = np.array([CameraClass.RED_LIGHT, CameraClass.YELLOW_LIGHT, CameraClass.GREEN_LIGHT], np.uint8)
