@@ -1,7 +1,7 @@
 """Every benchmark of the project side by side, in one run, as one table of ratios.
 
     python bench/run_all.py                 # the short default: a few minutes on two cores
-    python bench/run_all.py --seconds 120 --rounds 3 --routes 16-25 --max-ticks 2000   # longer, steadier
+    python bench/run_all.py --seconds 120 --rounds 3 --max-ticks 2000   # longer, steadier
 
 Rows (each ratio measured in this one run; absolute figures are for the machine named above
 the table, whose load average is printed before and after):
@@ -11,10 +11,10 @@ the table, whose load average is printed before and after):
   on town05_long route 16;
 - collection / evaluation: ``bench_collect.run_eval`` and ``run_collect`` on one training route
   (one warm-up round, then ``--rounds`` alternating rounds), simulated seconds per wall second;
-- --workers 2 / --workers 1: the wall time of the whole ``sumo-eval`` command (process start-up
-  and set-up included) on town05_long's ``--routes`` (each cut at ``--max-ticks``), the expert
-  with no sensors and with the BEV and three cameras (``bench/sensor_expert.py``), the two
-  alternating ``--rounds`` times (issue target: at most 0.6 on two cores);
+- --workers 2 / --workers 1: the wall time of the whole ``sumo-eval`` command, run in a fresh
+  process (interpreter start, imports and set-up included) on town05_long's ``--routes`` (each
+  cut at ``--max-ticks``), the expert with no sensors and with the BEV and three cameras
+  (``bench/sensor_expert.py``), the two alternating ``--rounds`` times (issue target: at most 0.6 on two cores);
 - policy forward times (where torch is installed): ``bench_policy.fake_batch`` through the tiny
   network on the CPU, batch 1 and batch 8 (the per-sample gain a batching inference server
   would have).
@@ -27,6 +27,7 @@ import csv
 import os
 import platform
 import statistics
+import subprocess
 import sys
 import tempfile
 import time
@@ -89,13 +90,14 @@ def collect_rows(tmp: Path, rounds: int) -> list[tuple[str, float, str]]:
 
 
 def _eval_wall(tmp: Path, name: str, routes: str, max_ticks: int, workers: int, agent: str) -> tuple[float, float]:
-    """(wall s of the whole command, simulated s of all its routes)."""
-    from ctxdrive_sumo.cli.evaluate import main
+    """(wall s of the whole command, simulated s of all its routes): ``sumo-eval`` in a fresh
+    process, as a user runs it, so both sides pay the interpreter's start and the imports."""
     out = tmp / name
     args = [str(REPO / "scenarios" / "town05_long.sumocfg"), "--route-ids", routes, "--max-ticks", str(max_ticks),
             "--out", str(out), "--workers", str(workers), "--agent", agent, "-q"]
+    cmd = [sys.executable, "-c", "import sys; from ctxdrive_sumo.cli.evaluate import main; sys.exit(main())", *args]
     t0 = time.perf_counter()
-    if main(args) != 0:
+    if subprocess.run(cmd).returncode != 0:
         raise RuntimeError(f"sumo-eval {' '.join(args)} failed")
     wall = time.perf_counter() - t0
     with (out / "routes.csv").open(newline="") as f:
@@ -147,7 +149,7 @@ def main(argv=None) -> None:
     p.add_argument("--seconds", type=float, default=30.0, help="simulated seconds of the lock-step runs")
     p.add_argument("--chunk", type=int, default=200, help="ticks per lock-step turn")
     p.add_argument("--rounds", type=int, default=1, help="alternating rounds of the collection and workers rows")
-    p.add_argument("--routes", default="16-19", help="town05_long routes of the workers rows")
+    p.add_argument("--routes", default="16-25", help="town05_long routes of the workers rows (default: all ten)")
     p.add_argument("--max-ticks", type=int, default=1200, help="ticks per route of the workers rows")
     p.add_argument("--repeats", type=int, default=5, help="timed forward passes per batch size")
     a = p.parse_args(argv)

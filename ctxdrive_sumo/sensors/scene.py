@@ -129,17 +129,13 @@ def _subdivide(rings: list[np.ndarray], max_edge_m: float) -> tuple[np.ndarray, 
     return np.repeat(pts, k, axis=0) + t[:, None] * np.repeat(edge, k, axis=0), np.repeat(ring_of, k)
 
 
-def ring_sides(footprint: np.ndarray, z0: float, z1: float, rgb, cls: int) -> FaceSet:
-    """The side quads of a polygon footprint (n, 2) extruded from z0 to z1 (outward normals).
+def prism_sides(rings: list[np.ndarray], z0: list[float], z1: list[float], rgb: list, cls: list[int]) -> FaceSet:
+    """The side quads of counter-clockwise footprint rings (n_i, 2) (see :func:`_ccw`), ring i
+    extruded from z0[i] to z1[i], with outward normals, ring by ring.
 
     Walls are cut into pieces of at most MAX_FACE_M, so that sorting faces by the
     distance of their centres (painter's algorithm) stays right next to long walls.
     """
-    return _prism_sides([_ccw(footprint)], [z0], [z1], [rgb], [cls])
-
-
-def _prism_sides(rings: list[np.ndarray], z0: list[float], z1: list[float], rgb: list, cls: list[int]) -> FaceSet:
-    """:func:`ring_sides` of many counter-clockwise rings (see :func:`_ccw`) at once, ring by ring."""
     if not rings:
         return empty_faces()
     a, ring_of = _subdivide(rings, MAX_FACE_M)
@@ -157,14 +153,9 @@ def _prism_sides(rings: list[np.ndarray], z0: list[float], z1: list[float], rgb:
     return FaceSet.build(verts, normals, shade(colours, normals), np.asarray(cls)[ring_of])
 
 
-def caps(footprints: list[np.ndarray], z1: list[float], rgb: list, classes: list[int],
-         convex: bool = False) -> FaceSet:
-    """Top faces of extruded footprints, padded to one vertex count (repeating the last vertex)."""
-    return _caps([_ccw(fp) for fp in footprints], z1, rgb, classes, convex)
-
-
-def _caps(rings: list[np.ndarray], z1: list[float], rgb: list, classes: list[int], convex: bool) -> FaceSet:
-    """:func:`caps` of counter-clockwise rings (see :func:`_ccw`)."""
+def caps(rings: list[np.ndarray], z1: list[float], rgb: list, classes: list[int], convex: bool) -> FaceSet:
+    """Top faces of extruded counter-clockwise footprint rings (see :func:`_ccw`), padded to one
+    vertex count (repeating the last vertex)."""
     if not rings:
         return empty_faces(convex=convex)
     k = max(len(r) for r in rings)
@@ -227,9 +218,9 @@ def obstacle_faces(obstacles: tuple[Obstacle, ...]) -> tuple[FaceSet, FaceSet]:
         add(fp, z0, z1, id_colour(ob.id, FACADES) if rgb is None else rgb, cls)
     quad = [_convex_quad(fp) for fp in tops]  # filled as convex faces, by the rule of the sides
     pick = [[i for i, q in enumerate(quad) if q == want] for want in (True, False)]
-    quad_tops, other_tops = (_caps([tops[i] for i in idx], [top_z[i] for i in idx], [top_rgb[i] for i in idx],
+    quad_tops, other_tops = (caps([tops[i] for i in idx], [top_z[i] for i in idx], [top_rgb[i] for i in idx],
                                   [top_cls[i] for i in idx], convex=want) for idx, want in zip(pick, (True, False)))
-    return FaceSet.concat([_prism_sides(tops, top_z0, top_z, top_rgb, top_cls), quad_tops]), other_tops
+    return FaceSet.concat([prism_sides(tops, top_z0, top_z, top_rgb, top_cls), quad_tops]), other_tops
 
 
 # ---------------------------------------------------------------------------------- traffic lights
@@ -277,7 +268,7 @@ def light_structures(strips: LightStrips) -> tuple[FaceSet, Lamps]:
     normals = np.c_[normals, np.zeros(len(normals))]
     lamps = FaceSet.build(lamp_verts, normals, np.tile(LAMP_OFF, (len(normals), 1)),
                           np.full(len(normals), CameraClass.TRAFFIC_LIGHT))
-    return _prism_sides(rings, z0, z1, rgb, cls), Lamps(lamps, np.array(lamp_strip), np.array(lamp_slot))
+    return prism_sides(rings, z0, z1, rgb, cls), Lamps(lamps, np.array(lamp_strip), np.array(lamp_slot))
 
 
 def _mast(strips: LightStrips, idx: list[int]) -> list[tuple[np.ndarray, float, float]]:
