@@ -60,14 +60,15 @@ def ground_texture(raster: StaticRaster, seed: int = 7) -> np.ndarray:
     rgba = np.full((len(GROUND_RGB), len(values), 4), 255, np.uint8)  # class, noise - lo -> RGBA
     rgba[..., :3] = np.clip(GROUND_RGB[:, None, :] + values[None, :, None], 0, 255)
     out = np.empty((*raster.classes.shape, 4), np.uint8)
-    _paint_texture(raster.classes, rgba.view(np.uint32)[..., 0], (noise - lo).astype(np.intp), out.view(np.uint32)[..., 0])
+    _paint_texture(raster.classes, rgba.view(np.uint32)[..., 0], (noise - lo).astype(np.intp),
+                   out.view(np.uint32)[..., 0])
     return out
 
 
 @numba.njit(cache=True, nogil=True)
 def _paint_texture(classes: np.ndarray, words: np.ndarray, tile: np.ndarray, out: np.ndarray) -> None:
     """out[v, u] = words[classes[v, u], tile[v mod th, u mod tw]]: the texture as one table lookup a
-    pixel (a town's texture has ~50 million pixels; numpy's temporaries took seconds)."""
+    pixel (a town's texture has ~50 million pixels, for which numpy's temporaries cost seconds)."""
     th, tw = tile.shape
     for v in range(classes.shape[0]):
         row = tile[v % th]
