@@ -14,7 +14,8 @@ the table, whose load average is printed before and after):
 - --workers 2 / --workers 1: the wall time of the whole ``sumo-eval`` command, run in a fresh
   process (interpreter start, imports and set-up included) on town05_long's ``--routes`` (each
   cut at ``--max-ticks``), the expert with no sensors and with the BEV and three cameras
-  (``bench/sensor_expert.py``), the two alternating ``--rounds`` times (issue target: at most 0.6 on two cores);
+  (``bench/sensor_expert.py``), the two alternating ``--rounds`` times (issue target: at most
+  0.6 on two cores);
 - policy forward times (where torch is installed): ``bench_policy.fake_batch`` through the tiny
   network on the CPU, batch 1 and batch 8 (the per-sample gain a batching inference server
   would have).

@@ -59,6 +59,8 @@ def ground_texture(raster: StaticRaster, seed: int = 7) -> np.ndarray:
     values = np.arange(lo, int(noise.max()) + 1, dtype=np.int16)  # every noise value that occurs
     rgba = np.full((len(GROUND_RGB), len(values), 4), 255, np.uint8)  # class, noise - lo -> RGBA
     rgba[..., :3] = np.clip(GROUND_RGB[:, None, :] + values[None, :, None], 0, 255)
+    if raster.classes.size and int(raster.classes.max()) >= len(GROUND_RGB):  # the compiled lookup checks no index
+        raise ValueError(f"class raster holds class {int(raster.classes.max())}, not a ground class")
     out = np.empty((*raster.classes.shape, 4), np.uint8)
     _paint_texture(raster.classes, rgba.view(np.uint32)[..., 0], (noise - lo).astype(np.intp),
                    out.view(np.uint32)[..., 0])
