@@ -54,11 +54,12 @@ def evaluate(opts, runset: RunSet, agent, out_dir: Path, extra_callbacks: Sequen
     returns all records.
 
     With ``opts.resume`` the records already in ``out_dir`` are kept and their routes skipped.
+    ``opts.workers`` > 1 (or ``opts.ray``) drives the routes in job processes, and ``agent`` is None.
     """
     from ctxdrive_sumo.cli.progress import ProgressCallback, results_table
     from ctxdrive_sumo.report import RESULTS_JSON, ReportWriter, load_resume
 
-    workers = getattr(opts, "workers", 1)
+    workers = getattr(opts, "workers", None) or 1  # None (the command line's default, not resolved): here
     parallel = workers > 1 or getattr(opts, "ray", None) is not None
     max_ticks = getattr(opts, "max_ticks", None)
     events = {}

@@ -27,6 +27,9 @@ if TYPE_CHECKING:  # the runner is imported when jobs run
     from ctxdrive_sumo.runner import EpisodeConfig
 
 MAX_WORKERS_PER_CORE = 4
+#: the memory one job process may take: about 1 GB with the BEV and three cameras on town05
+#: (docs/parallel.md), so a default job count never asks for more than the machine has
+JOB_MEMORY_BYTES = 1_200_000_000
 
 
 def usable_cores() -> int:
@@ -35,6 +38,29 @@ def usable_cores() -> int:
         return max(1, len(os.sched_getaffinity(0)))
     except AttributeError:  # not on Linux
         return max(1, os.cpu_count() or 1)
+
+
+def _available_memory_bytes() -> int | None:
+    """MemAvailable of /proc/meminfo (None where there is none)."""
+    try:
+        with open("/proc/meminfo", encoding="ascii") as f:
+            for line in f:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024
+    except (OSError, ValueError, IndexError):
+        pass
+    return None
+
+
+def default_workers(jobs: int) -> int:
+    """The job processes of a run of ``jobs`` (route, repetition) jobs when ``--workers`` is not
+    given: one per usable core, no more than there are jobs or than the available memory holds at
+    JOB_MEMORY_BYTES each, at least 1 (1 drives the run in this process)."""
+    n = min(usable_cores(), jobs)
+    memory = _available_memory_bytes()
+    if memory is not None:
+        n = min(n, memory // JOB_MEMORY_BYTES)
+    return max(1, n)
 
 
 def check_workers(workers: int, option: str = "--workers") -> int:
@@ -60,24 +86,27 @@ def workers_arg(text: str) -> int:
 def add_job_arguments(p: argparse.ArgumentParser) -> None:
     """``--workers`` and ``--ray``, as sumo-eval and sumo-collect both take them."""
     p.add_argument("--workers", type=workers_arg, metavar="N",
-                   help="job processes driving routes side by side, one SUMO each (default 1; with "
-                        "--ray: this machine's cores); auto: one per core, the fastest")
+                   help="job processes driving routes side by side, one SUMO each (default: one per "
+                        "core, at most one per job and what memory holds; 1: in this process); auto: one "
+                        "per core")
     p.add_argument("--ray", nargs="?", const="", metavar="ADDRESS",
                    help="drive the jobs as Ray tasks: on the cluster at ADDRESS (HOST:PORT, auto), or on a "
                         "local Ray without ADDRESS (needs the ray extra; scenario files on a shared path)")
 
 
-def workers_of(args: argparse.Namespace) -> int:
+def workers_of(args: argparse.Namespace) -> int | None:
     """The job count of parsed :func:`add_job_arguments`: as given, else this machine's cores with
-    ``--ray`` and 1 without."""
+    ``--ray``, and None without (:func:`default_workers`, once the jobs are known)."""
     if args.workers is not None:
         return args.workers
-    return usable_cores() if args.ray is not None else 1
+    return usable_cores() if args.ray is not None else None
 
 
-def check_job_options(workers: int, ray: str | None) -> None:
+def check_job_options(workers: int | None, ray: str | None) -> None:
     """A UserError for a job count that does not fit: 1 .. 4 x cores here, at least 1 on a cluster
-    (whose size is not known here)."""
+    (whose size is not known here); None is :func:`default_workers`'s."""
+    if workers is None:
+        return
     if ray:
         if workers < 1:
             raise UserError(f"--workers must be at least 1, got {workers}")

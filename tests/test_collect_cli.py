@@ -83,7 +83,7 @@ def test_write_error_names_the_file_keeps_finished_routes_and_resumes(capsys, sm
     size4, size1 = ((done / f"route{r}_rep0" / "log.npz").stat().st_size for r in ("4", "1"))
     assert size4 < size1  # route 4 is driven first and fits under the limit, route 1's log does not
     out = tmp_path / "data"
-    argv = [TOWN01, "--out", str(out), "--route-ids", "4,1", "-q"]
+    argv = [TOWN01, "--out", str(out), "--route-ids", "4,1", "-q", "--workers", "1"]  # one after the other
     run = subprocess.run([sys.executable, "-c", "import sys; from ctxdrive_sumo.cli.collect import main; "
                           "sys.exit(main())", *argv], capture_output=True, text=True, cwd=REPO,
                          env={**os.environ, "PYTHONDONTWRITEBYTECODE": "1"},

@@ -74,7 +74,8 @@ def agents(tmp_path_factory) -> Path:
 
 
 def evaluate(cfg: Path, out: Path, *args) -> list[dict]:
-    assert main([str(cfg), "--out", str(out), "-q", *map(str, args)]) == 0
+    """sumo-eval in this process (the agents here count routes in class attributes)."""
+    assert main([str(cfg), "--out", str(out), "-q", "--workers", "1", *map(str, args)]) == 0
     verify_run(out)  # DS and the global means recompute from routes.csv to 1e-6
     return read_routes_csv(out / "routes.csv")
 

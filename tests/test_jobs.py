@@ -30,7 +30,7 @@ def test_workers_2_gives_the_reports_of_workers_1(tmp_path):
     resumes (in parallel) to the same reports."""
     args = [str(SHORT), "--route-ids", "1,2", "--repetitions", "2", "--max-ticks", "240", "-q"]
     one, two = tmp_path / "one", tmp_path / "two"
-    assert main([*args, "--out", str(one)]) == 0
+    assert main([*args, "--out", str(one), "--workers", "1"]) == 0
     assert main([*args, "--out", str(two), "--workers", "2"]) == 0
     for run in (one, two):
         verify_run(run)  # the means recompute from routes.csv
@@ -87,10 +87,19 @@ def test_check_workers():
     with pytest.raises(UserError):
         check_workers(0)
     assert parse_options([str(SHORT), "--workers", "auto"]).workers == cores
-    assert parse_options([str(SHORT)]).workers == 1  # the one-process run unless asked
+    assert parse_options([str(SHORT)]).workers is None  # resolved by default_workers once the jobs are known
     with pytest.raises(SystemExit) as exc:
         parse_options([str(SHORT), "--workers", "many"])
     assert exc.value.code == 2
+
+
+def test_default_workers_take_a_core_each_but_no_more_than_the_jobs_or_the_memory():
+    from ctxdrive_sumo.jobs import JOB_MEMORY_BYTES, _available_memory_bytes, default_workers
+    memory = _available_memory_bytes()
+    room = usable_cores() if memory is None else min(usable_cores(), memory // JOB_MEMORY_BYTES)
+    assert default_workers(1) == 1  # one job: driven in the command's own process
+    assert default_workers(10**6) == max(1, room) and default_workers(2) == max(1, min(2, room))
+    assert memory is None or memory > JOB_MEMORY_BYTES  # this machine can hold a job process
 
 
 
@@ -229,7 +238,7 @@ def test_a_killed_job_process_is_retried_and_twice_killed_is_recorded_crashed(tm
     process and the reports equal those of one process; killed on both attempts, the route is
     recorded as 'Failed - Simulation crashed' and the run completes."""
     one, once, always = tmp_path / "one", tmp_path / "once", tmp_path / "always"
-    assert main([*killing_agent_args(tmp_path, "never"), "--out", str(one)]) == 0
+    assert main([*killing_agent_args(tmp_path, "never"), "--out", str(one), "--workers", "1"]) == 0
     assert main([*killing_agent_args(tmp_path, "once"), "--out", str(once), "--workers", "2"]) == 0
     assert (tmp_path / "once.killed").exists()  # the first attempt was killed
     rows = rows_without_wall_time(one / "routes.csv")
@@ -253,7 +262,7 @@ def test_a_local_ray_run_gives_the_reports_of_one_process(tmp_path):
     pytest.importorskip("ray")
     args = [str(SHORT), "--route-ids", "1,2", "--max-ticks", "120", "-q"]
     one, ray_run = tmp_path / "one", tmp_path / "ray"
-    assert main([*args, "--out", str(one)]) == 0
+    assert main([*args, "--out", str(one), "--workers", "1"]) == 0
     assert main([*args, "--out", str(ray_run), "--ray", "--workers", "2"]) == 0
     assert rows_without_wall_time(ray_run / "routes.csv") == rows_without_wall_time(one / "routes.csv")
     assert (ray_run / "summary.csv").read_text() == (one / "summary.csv").read_text()
@@ -307,7 +316,7 @@ def test_a_sweep_writes_one_run_per_agent_and_a_comparison(tmp_path):
     from ctxdrive_sumo.sweep import COLUMNS
     agent = tmp_path / "cautious.py"
     agent.write_text(CAUTIOUS_AGENT)
-    args = [str(SHORT), "--route-ids", "1", "--repetitions", "2", "--max-ticks", "200", "-q"]
+    args = [str(SHORT), "--route-ids", "1", "--repetitions", "2", "--max-ticks", "200", "-q", "--workers", "1"]
     sweep = tmp_path / "sweep"
     assert main([*args, "--out", str(sweep), "--agent", "expert", "--agent", f"{agent}:CautiousAgent"]) == 0
     assert sorted(p.name for p in sweep.iterdir()) == ["CautiousAgent", "comparison.csv", "comparison.png",

@@ -17,7 +17,7 @@ from __future__ import annotations
 import argparse
 import os
 import sys
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from datetime import datetime, timezone
 from pathlib import Path
 
@@ -45,7 +45,7 @@ class EvalOptions:
     check: bool
     video: bool
     quiet: bool
-    workers: int = 1
+    workers: int | None = 1  # job processes; None: jobs.default_workers (the command line's default)
     max_ticks: int | None = None  # stop every route after this many ticks (tests, smoke runs)
     ray: str | None = None  # --ray: a Ray cluster's address, '' for a local Ray; None: no Ray
     sweep: tuple[tuple[str, str | None], ...] = ()  # several (agent, config): one run each (sweep.py)
@@ -56,7 +56,7 @@ class EvalOptions:
             raise UserError("--repetitions must be at least 1")
         from ctxdrive_sumo.jobs import check_job_options
         check_job_options(self.workers, self.ray)
-        if self.gui and (self.workers != 1 or self.ray is not None):
+        if self.gui and (self.workers not in (1, None) or self.ray is not None):
             raise UserError("--gui shows one simulation: use it with --workers 1, without --ray")
         if self.resume and self.out is None:
             raise UserError("--resume needs --out DIR: the folder of the run to continue")
@@ -205,6 +205,9 @@ def run(opts: EvalOptions) -> int:
                  for p, world in zip(inputs[2], worlds)]
         return max(codes)
     runset = load_runset(opts, inputs, worlds)
+    if opts.workers is None:
+        from ctxdrive_sumo.jobs import default_workers
+        opts = replace(opts, workers=1 if opts.gui else default_workers(len(runset.plans) * opts.repetitions))
     if opts.sweep:
         return _run_sweep(opts, runset)
     # and so does a bad --out; the folder itself is made by the report writer, once every input is checked

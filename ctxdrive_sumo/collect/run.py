@@ -16,7 +16,7 @@ from __future__ import annotations
 import json
 import os
 import sys
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 from typing import Sequence
 
@@ -46,7 +46,8 @@ class CollectOptions:
     noise: float = 0.0
     quiet: bool = False
     max_ticks: int | None = None  # stop each route after this many ticks (tests, smoke runs)
-    workers: int = 1  # job processes driving routes side by side (jobs.py)
+    workers: int | None = 1  # job processes driving routes side by side (jobs.py); None: one per core
+    # for each scenario's jobs (jobs.default_workers)
     ray: str | None = None  # a Ray cluster's address, '' for a local Ray; None: no Ray (as sumo-eval)
     no_events: bool = False  # leave out the hazard events of <stem>.events.json
 
@@ -176,6 +177,9 @@ def _collect_scenario(opts: CollectOptions, out: Path, scenario, world, plans, e
             "step_length_s": scenario.step_length_s, "hz": opts.hz, "every_ticks": every, "horizon": opts.horizon,
             "noise": asdict(NoiseConfig(opts.noise)), "context_radius_m": config.context_radius_m,
             "package_version": __version__}
+    if opts.workers is None:
+        from ctxdrive_sumo.jobs import default_workers
+        opts = replace(opts, workers=default_workers(len(plans) * opts.repetitions))
     if opts.workers > 1 or opts.ray is not None:  # the recorder runs in the job processes (or Ray actors)
         return _collect_parallel(opts, scenario, world, plans, run, config, scenario_dir, every, meta, done,
                                  extra_callbacks)
