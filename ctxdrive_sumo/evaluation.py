@@ -59,7 +59,7 @@ def evaluate(opts, runset: RunSet, agent, out_dir: Path, extra_callbacks: Sequen
     from ctxdrive_sumo.cli.progress import ProgressCallback, results_table
     from ctxdrive_sumo.report import RESULTS_JSON, ReportWriter, load_resume
 
-    workers = getattr(opts, "workers", None) or 1  # None (the command line's default, not resolved): here
+    workers = getattr(opts, "workers", None) or 1  # None is the CLI default before it is resolved: one process
     parallel = workers > 1 or getattr(opts, "ray", None) is not None
     max_ticks = getattr(opts, "max_ticks", None)
     events = {}
