@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from ctxdrive_sumo.frames import ego_to_world
-from ctxdrive_sumo.sensors.camera import camera_pose, project_world
+from ctxdrive_sumo.sensors.camera import HAZE, camera_pose, project_world
 from ctxdrive_sumo.sensors.classes import CameraClass
 from ctxdrive_sumo.sensors.config import CameraConfig, SensorConfig, default_cameras
 from ctxdrive_sumo.sensors.polyfill import clip_near_into
@@ -252,7 +252,11 @@ def test_far_ground_rows_sample_coarser_mip_levels():
 
     view = make_view(FRONT, texture_m_per_px=0.1)
     bands = [(a, b, level) for a, b, level, _ in view.bands]
-    assert bands[0][0] == view.ground_v0 and bands[-1][1] == FRONT.crop_height_px  # every ground row, once
+    assert bands[0][0] == view.texture_v0 and bands[-1][1] == FRONT.crop_height_px  # every textured row, once
+    # the rows left out are the ground beyond far_m, wholly hazed (the background's haze colour there)
+    assert view.texture_v0 > view.ground_v0 and np.all(view.ground_depth[view.ground_v0:view.texture_v0] >= FRONT.far_m)
+    assert view.ground_depth[view.texture_v0] < FRONT.far_m
+    assert np.all(view.background[view.ground_v0:view.texture_v0, :, :3] == np.array(HAZE, np.uint8))
     assert all(b0 == a1 for (_, b0, _), (a1, _, _) in zip(bands, bands[1:]))
     levels = [level for _, _, level in bands]
     assert levels == sorted(levels, reverse=True) and levels[0] == MAX_MIP_LEVEL and levels[-1] == 0
@@ -261,6 +265,21 @@ def test_far_ground_rows_sample_coarser_mip_levels():
         footprint = view.ground_depth[a:b] / F
         assert level == 0 or np.all(footprint >= 0.1 * 2 ** level - 1e-9)
         assert level == MAX_MIP_LEVEL or np.all(footprint < 0.1 * 2 ** (level + 1))
+
+
+def test_ground_fades_into_haze_between_fog_start_and_far(empty_world):
+    """Ground rows beyond far_m are the haze colour, rows between fog_start_m and far_m blend
+    towards it, nearer rows are the ground texture (the road: darker than the haze)."""
+    img = SensorSuite(empty_world, ["rgb_front"], NO_CACHE).render(snapshot(EGO, []))["rgb_front"].astype(int)
+    depth = FRONT.z_m * F / (np.arange(256) - 128.0 + 1e-9)  # ground depth of each row (pitch 0)
+    haze = np.array(HAZE)
+    beyond = np.flatnonzero((depth >= FRONT.far_m) & (depth > 0))
+    assert len(beyond) and np.all(img[beyond] == haze)
+    gap = np.abs(img - haze).sum(axis=-1).mean(axis=1)  # per row: mean distance from the haze colour
+    fading = np.flatnonzero((depth > FRONT.fog_start_m) & (depth < FRONT.far_m))
+    near = np.flatnonzero((depth > 0) & (depth < 0.5 * FRONT.fog_start_m))
+    assert len(fading) and np.all(gap[fading] > 0) and np.all(np.diff(gap[fading]) > 0)  # thinning
+    assert gap[fading[0]] < 0.25 * np.median(gap[near])  # the farthest of them is mostly haze
 
 
 def test_camera_config_checks():

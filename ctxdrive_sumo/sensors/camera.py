@@ -4,7 +4,8 @@ Per camera and frame:
 1. the ground is a plane at the ego's elevation, so its image is a homography of
    the world-aligned ground texture (``cv2.warpPerspective``, rows below the horizon
    only, each band of rows from the mip level that matches its ground footprint); the
-   sky is a fixed gradient above the horizon; distant rows fade into haze.  The image is
+   sky is a fixed gradient above the horizon; distant rows fade into haze (rows beyond
+   ``far_m`` are the haze colour and are not warped).  The image is
    composed as RGBA (one 32-bit word per pixel, alpha unused) and converted to RGB at
    the end: OpenCV warps four channels faster than three, and the painter fills a span
    with one word store per pixel;
@@ -129,13 +130,16 @@ class CameraView:
     cfg: CameraConfig
     horizon_v: float  # image row of the horizon (may be outside the image)
     ground_v0: int  # first image row that sees the ground
+    texture_v0: int  # first ground row not wholly hazed (depth < far_m): the texture shows from here on
+    ground_k: np.ndarray  # (3, 3) K shifted up by ground_v0 (the semantic warp's rows)
     xn: np.ndarray  # (W,) normalised x of each column
     yn: np.ndarray  # (H,) normalised y of each row
     ground_depth: np.ndarray  # (H,) float64 depth of the ground per row (inf where sky)
     background: np.ndarray  # (H, W, 4) uint8 RGBA sky gradient; haze at and below the horizon
     bands: tuple[tuple[int, int, int, np.ndarray], ...]  # (row0, row1, mip level, K shifted up by row0)
+    # from texture_v0 on: the rows above are the haze colour whatever the ground (see make_view)
     frustum: np.ndarray  # (4, 3) unit inward normals of the side planes (through the camera centre)
-    fog_rows: slice  # the ground rows (from ground_v0) with haze > 0
+    fog_rows: slice  # the ground rows (from texture_v0) with haze > 0
     fog_weights: tuple[np.ndarray, np.ndarray, np.ndarray]  # those rows' (1 - haze, haze) (R, W) float32,
     # and the haze colour (R, W, 4) uint8 RGBA, for cv2.blendLinear
     depth_image: np.ndarray  # (H, W) float32 depth of an empty scene (ground, else max_depth_m)
@@ -159,18 +163,24 @@ def make_view(cfg: CameraConfig, texture_m_per_px: float) -> CameraView:
     t = np.clip((np.arange(h) - horizon_v) / -max(horizon_v, 1.0), 0.0, 1.0)[:, None] ** 0.7  # 0 at horizon
     sky_rows = (HAZE * (1 - t) + SKY_TOP * t).astype(np.uint8)
     background = np.repeat(np.c_[sky_rows, np.full(h, 255, np.uint8)][:, None, :], w, axis=1)
-    bands = tuple((a, b, level, np.array([[1.0, 0.0, 0.0], [0.0, 1.0, -a], [0.0, 0.0, 1.0]]) @ cfg.intrinsics)
-                  for a, b, level in mip_bands(depth, v0, f, texture_m_per_px))
+    # Rows at depth >= far_m are wholly hazed: blending with weights (0, 1) gives the haze colour
+    # exactly, which is the background there (t = 0 below the horizon), so they are not warped.
+    tv0 = v0 + int(np.count_nonzero(fog[v0:] >= 1.0))  # contiguous: the haze grows towards the horizon
+
+    def shifted(a: int) -> np.ndarray:  # K with image row a as row 0 (for a warp into rows a, a + 1, ...)
+        return np.array([[1.0, 0.0, 0.0], [0.0, 1.0, -a], [0.0, 0.0, 1.0]]) @ cfg.intrinsics
+
+    bands = tuple((a, b, level, shifted(a)) for a, b, level in mip_bands(depth, tv0, f, texture_m_per_px))
     # pixel centres span [-0.5, W - 0.5]: u = f x / z + cx >= -0.5  <=>  f x + (cx + 0.5) z >= 0, etc.
     frustum = np.array([[f, 0.0, cx + 0.5], [-f, 0.0, w - 0.5 - cx], [0.0, f, cy + 0.5], [0.0, -f, h - 0.5 - cy]])
     frustum /= np.linalg.norm(frustum, axis=1, keepdims=True)
-    hazy = np.flatnonzero(fog[v0:] > 0)  # contiguous: the haze grows towards the horizon
+    hazy = np.flatnonzero(fog[tv0:] > 0)
     fog_rows = slice(int(hazy[0]), int(hazy[-1]) + 1) if len(hazy) else slice(0, 0)
-    haze = np.repeat(fog[v0:][fog_rows].astype(np.float32)[:, None], w, axis=1)
+    haze = np.repeat(fog[tv0:][fog_rows].astype(np.float32)[:, None], w, axis=1)
     fog_weights = (1.0 - haze, haze, np.full((len(haze), w, 4), (*HAZE, 255), np.uint8))
     depth_image = np.repeat(np.minimum(depth, cfg.max_depth_m).astype(np.float32)[:, None], w, axis=1)
-    return CameraView(cfg, horizon_v, v0, xn, yn, depth, background, bands, frustum, fog_rows, fog_weights,
-                      depth_image)
+    return CameraView(cfg, horizon_v, v0, tv0, shifted(v0), xn, yn, depth, background, bands, frustum, fog_rows,
+                      fog_weights, depth_image)
 
 
 @dataclass(frozen=True, eq=False)

@@ -41,9 +41,9 @@ def _ground(static: CameraStatic, view: CameraView, pose: CameraPose, ground_z: 
     cfg = view.cfg
     w, h, v0 = cfg.crop_width_px, cfg.crop_height_px, view.ground_v0
     out = {}
-    if "rgb" in outputs:  # the sky; the warps below write every ground pixel
+    if "rgb" in outputs:  # the sky and the wholly hazed ground; the warps below write every other pixel
         out["rgb"] = static.canvas(cfg.name, h, w)
-        out["rgb"][:v0] = view.background[:v0]
+        out["rgb"][:view.texture_v0] = view.background[:view.texture_v0]
     if "semantic" in outputs:
         out["semantic"] = np.full((h, w), CameraClass.SKY, dtype=np.uint8)
     if "depth" in outputs:
@@ -57,13 +57,13 @@ def _ground(static: CameraStatic, view: CameraView, pose: CameraPose, ground_z: 
             texture, world_from_px = static.textures[level]
             cv2.warpPerspective(texture, k @ plane @ world_from_px, (w, row1 - row0), dst=out["rgb"][row0:row1],
                                 flags=cv2.INTER_LINEAR, borderMode=cv2.BORDER_CONSTANT, borderValue=_TERRAIN_RGBA)
-        hazy = out["rgb"][v0:][view.fog_rows]
+        hazy = out["rgb"][view.texture_v0:][view.fog_rows]
         if len(hazy):
             keep, haze, colour = view.fog_weights
             cv2.blendLinear(hazy, colour, keep, haze, dst=hazy)
     if "semantic" in outputs:
-        k = view.bands[0][3]  # the first band starts at ground_v0; level 0 is on the raster's pixel grid
-        cv2.warpPerspective(static.raster.classes, k @ plane @ static.textures[0][1], (w, h - v0),
+        # level 0 of the texture is on the raster's pixel grid
+        cv2.warpPerspective(static.raster.classes, view.ground_k @ plane @ static.textures[0][1], (w, h - v0),
                             dst=out["semantic"][v0:],
                             flags=cv2.INTER_NEAREST, borderMode=cv2.BORDER_CONSTANT, borderValue=0)
     return out
