@@ -64,6 +64,25 @@ def test_plugin_file_imports_a_module_beside_it(tmp_path, monkeypatch):
     assert agent.run_step(None).throttle == 0.3
 
 
+def test_plugin_file_runs_once_per_process(tmp_path, monkeypatch):
+    """The driver resolves a file agent more than once (checks, shared model); its top level runs
+    once, as an import does; a file whose import failed runs again on the next try."""
+    monkeypatch.setattr(sys, "path", list(sys.path))
+    runs = tmp_path / "runs.txt"
+    agent_file = tmp_path / "counted.py"
+    agent_file.write_text(f"open({str(runs)!r}, 'a').write('x')\n"
+                          "from ctxdrive_sumo.agents import Agent, Control\n\n"
+                          "class Counted(Agent):\n    def run_step(self, obs):\n        return Control()\n")
+    first, again = load_agent_class(f"{agent_file}:Counted"), load_agent_class(f"{agent_file}:Counted")
+    assert first is again and runs.read_text() == "x"
+    broken = tmp_path / "flaky.py"
+    broken.write_text(f"open({str(runs)!r}, 'a').write('y')\nraise ImportError('not yet')\n")
+    for _ in range(2):
+        with pytest.raises(AgentError, match="not yet"):
+            load_agent_class(f"{broken}:Flaky")
+    assert runs.read_text() == "xyy"
+
+
 def test_plugin_from_module(plugin, monkeypatch):
     monkeypatch.syspath_prepend(str(plugin.parent))
     assert create_agent("my_agent:Straight").throttle == 0.4

@@ -21,14 +21,18 @@ BUILTIN_AGENTS = {
 
 
 def _import_file(path: Path):
-    """Import an agent file; its folder joins ``sys.path`` (as the Leaderboard's agent loading does),
-    so the file may import modules beside it."""
+    """Import an agent file once per process, as ``import`` does a module (the driver checks the
+    class and asks it for a shared model; a second execution would redo the file's top level);
+    its folder joins ``sys.path`` (as the Leaderboard's agent loading does), so the file may
+    import modules beside it."""
     if not path.is_file():
         raise AgentError(f"{path}: agent file not found")
     folder = str(path.resolve().parent)
     if folder not in sys.path:
         sys.path.insert(0, folder)
     name = f"ctxdrive_plugin_{path.stem}_{abs(hash(str(path.resolve()))) % 10**8}"
+    if name in sys.modules:
+        return sys.modules[name]
     spec = importlib.util.spec_from_file_location(name, path)
     if spec is None or spec.loader is None:
         raise AgentError(f"{path}: cannot import agent file")
@@ -37,6 +41,7 @@ def _import_file(path: Path):
     try:
         spec.loader.exec_module(module)
     except Exception as exc:
+        del sys.modules[name]  # a failed import leaves nothing behind: the next try runs the file again
         raise AgentError(f"{path}: importing the agent failed: {type(exc).__name__}: {exc}") from None
     return module
 
