@@ -69,10 +69,10 @@ class NetworkRunner:
         self.model = model.to(self.device).eval()
 
     def __call__(self, inputs: Mapping[str, np.ndarray]) -> dict[str, np.ndarray]:
-        sensors = {}  # the training batch's axes (cameras channel-first, as a view), converted as training converts it
+        sensors = {}  # the training batch's tensors (cameras channel-first, contiguous: the same arithmetic)
         for name in self.sensors:
             t = torch.from_numpy(np.ascontiguousarray(inputs[name]))
-            sensors[name] = t if name == "bev" else t.permute(0, 3, 1, 2)
+            sensors[name] = t if name == "bev" else t.permute(0, 3, 1, 2).contiguous()
         batch = {"sensors": sensors, "speed_mps": torch.as_tensor(inputs["speed_mps"], dtype=torch.float32),
                  "target_point": torch.as_tensor(inputs["target_point"], dtype=torch.float32)}
         with torch.inference_mode():

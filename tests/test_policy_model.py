@@ -129,6 +129,37 @@ def test_checkpoint_round_trip_gives_identical_outputs(tmp_path):
     assert sensor_config_from_dict(sensor_config_to_dict(sensor_cfg)) == sensor_cfg
 
 
+def test_agent_network_answers_as_the_training_batch_does(tmp_path):
+    """The closed-loop runner feeds the network the tensors training builds from the same loader
+    sample (cameras channel-first and contiguous, not a channels-last view): equal outputs.  ResNet
+    convolutions take another kernel on a channels-last view (outputs differ by ~1e-6)."""
+    import dataclasses
+
+    import numpy as np
+
+    from ctxdrive_policy.agent import NetworkRunner
+    from ctxdrive_policy.data import model_inputs, to_tensors
+    torch.manual_seed(3)
+    cfg, sensor_cfg = dataclasses.replace(preset("tiny"), backbone="resnet10"), preset_sensor_config("tiny")
+    model = ContextDriveNet(cfg).eval()
+    path = save_checkpoint(tmp_path / "run" / "best.pt", model, sensor_cfg, TrainConfig(epochs=1),
+                           {"roots": [], "frames": 0}, epoch=1)
+    rng, cam, bev = np.random.default_rng(0), sensor_cfg.cameras[0], sensor_cfg.bev
+    samples = [{"sensors": {n: rng.integers(0, 256 if n != "bev" else 9,
+                                            (bev.height_px, bev.width_px) if n == "bev" else
+                                            (cam.crop_height_px, cam.crop_width_px, 3), dtype=np.uint8)
+                            for n in cfg.sensors},
+                "waypoints": np.zeros((cfg.horizon, 2)), "target_point": np.array([12.0, -1.5 * k]),
+                "speed_mps": 3.0 * k} for k in range(2)]
+    batch = torch.utils.data.default_collate([to_tensors(s) for s in samples])
+    with torch.inference_mode():
+        trained = model(*model_inputs(batch, torch.device("cpu"))).numpy()
+    inputs = {n: np.stack([s["sensors"][n] for s in samples]) for n in cfg.sensors}
+    inputs["speed_mps"] = np.array([s["speed_mps"] for s in samples], np.float32)
+    inputs["target_point"] = np.stack([s["target_point"] for s in samples]).astype(np.float32)
+    assert np.array_equal(NetworkRunner(path, "cpu")(inputs)["waypoints"], trained)
+
+
 def test_bad_checkpoints_are_one_line_errors(tmp_path):
     good = save_checkpoint(tmp_path / "good.pt", ContextDriveNet(preset("tiny")), preset_sensor_config("tiny"),
                            TrainConfig(), {}, epoch=1)
