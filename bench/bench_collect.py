@@ -4,6 +4,7 @@
     python bench/bench_collect.py scenarios/town05_short.sumocfg --route-id 1 --repeats 3
     python bench/bench_collect.py --data DATA_DIR --samples 150    # the loader alone, on collected data
     python bench/bench_collect.py --data DATA_DIR --stages         # where a frame set's CPU time goes
+    python bench/bench_collect.py --data DATA_DIR --camera-scale 0.75  # the loader with 192 x 192 cameras
 
 The loader alone on a data folder also compares two versions of the code side by side:
 alternate ``PYTHONPATH=OLD_CHECKOUT python bench/bench_collect.py --data DATA_DIR --seed R`` with
@@ -81,9 +82,21 @@ def run_collect(cfg: Path, route_id: str, out: Path, render: bool) -> _RouteTime
     return timer
 
 
-def loader_rates(data: Path, samples: int, seed: int = 0) -> dict[str, tuple[float, float]]:
+def scaled_cameras(scale: float):
+    """The default SensorConfig with every camera's sensor and crop scaled by ``scale`` (the same
+    field of view; the BEV as it is)."""
+    import dataclasses
+
+    from ctxdrive_sumo.sensors.config import SensorConfig
+    cfg = SensorConfig()
+    size = ("width_px", "height_px", "crop_width_px", "crop_height_px")
+    return dataclasses.replace(cfg, cameras=tuple(
+        dataclasses.replace(c, **{k: max(1, round(getattr(c, k) * scale)) for k in size}) for c in cfg.cameras))
+
+
+def loader_rates(data: Path, samples: int, seed: int = 0, camera_scale: float = 1.0) -> dict[str, tuple[float, float]]:
     """Samples per second on one core, (per wall second, per CPU second): full frame sets, labels
-    only, perturbed frame sets, and the sensors alone."""
+    only, perturbed frame sets, and the sensors alone (cameras scaled by ``camera_scale``)."""
     import numba
 
     from ctxdrive_sumo.collect import Perturbation, SceneLogDataset
@@ -91,9 +104,11 @@ def loader_rates(data: Path, samples: int, seed: int = 0) -> dict[str, tuple[flo
     numba.set_num_threads(1)
     from ctxdrive_sumo.collect.log import read_log
     rng = np.random.default_rng(seed)
-    modes = {"frame sets (3 RGB + BEV)": (SceneLogDataset([data], include_failed=True), None),
+    rig = scaled_cameras(camera_scale)
+    modes = {"frame sets (3 RGB + BEV)": (SceneLogDataset([data], include_failed=True, sensor_config=rig), None),
              "labels only": (SceneLogDataset([data], include_failed=True, sensors=()), None),
-             "perturbed frame sets": (SceneLogDataset([data], include_failed=True), Perturbation(1.0, 5.0))}
+             "perturbed frame sets": (SceneLogDataset([data], include_failed=True, sensor_config=rig),
+                                      Perturbation(1.0, 5.0))}
     ds = modes["frame sets (3 RGB + BEV)"][0]
     order = rng.integers(0, len(ds), size=samples).tolist()
     for d, pert in modes.values():  # warm-up: each network's map, raster cache, compiled kernels
@@ -200,6 +215,8 @@ def main(argv=None) -> None:
     p.add_argument("--data", type=Path, help="only the loader, on this sumo-collect folder (nothing driven)")
     p.add_argument("--seed", type=int, default=0, help="which random frames the loader samples")
     p.add_argument("--stages", action="store_true", help="with --data: CPU ms per frame set of each render step")
+    p.add_argument("--camera-scale", type=float, default=1.0,
+                   help="with --data: cameras' sensor and crop scaled by this (0.75: 192 x 192 crops)")
     a = p.parse_args(argv)
     if a.data is not None and a.stages:
         stages = loader_stages(a.data, a.samples, a.seed)
@@ -208,7 +225,9 @@ def main(argv=None) -> None:
         print(f"{'sum':<28} {sum(stages.values()):6.3f} ms CPU per frame set ({1e3 / sum(stages.values()):.0f}/s)")
         return
     if a.data is not None:
-        _print_rates(loader_rates(a.data, a.samples, a.seed))
+        cam = scaled_cameras(a.camera_scale).cameras[0]
+        print(f"cameras {cam.crop_width_px} x {cam.crop_height_px} (of {cam.width_px} x {cam.height_px})")
+        _print_rates(loader_rates(a.data, a.samples, a.seed, a.camera_scale))
         return
     rows = {"a sumo-eval": [], "b sumo-collect": [], "c sumo-collect --render": []}
     with tempfile.TemporaryDirectory(prefix="bench_collect_") as tmp:
