@@ -12,11 +12,12 @@ import sumolib
 
 from ctxdrive_sumo.agents.expert import ExpertAgent
 from ctxdrive_sumo.carla_import import convert_xodr, import_routes
+from ctxdrive_sumo.frames import box_corners
 from ctxdrive_sumo.hooks import Callback, RouteStart, RunInfo
 from ctxdrive_sumo.monitor import Monitor, protocol_config
 from ctxdrive_sumo.monitor.events import EventType
 from ctxdrive_sumo.routes import plan_route
-from ctxdrive_sumo.routes.plan import RouteSpec
+from ctxdrive_sumo.routes.plan import RoadOption, RouteSpec
 from ctxdrive_sumo.routes.synth import dense_routes, write_carla_routes
 from ctxdrive_sumo.routes.xml import write_routes
 from ctxdrive_sumo.runner import EpisodeConfig, run_episode
@@ -163,6 +164,47 @@ def test_the_expert_waits_to_change_lanes_for_a_car_closing_in_on_the_target_lan
     assert record.status == "Completed"
     assert not [e for e in record.events if e.type == EventType.COLLISION_VEHICLE]
     assert not closer.early_ticks  # it never moved over into the car's lane ahead of the car
+
+
+class _LateCloser(Callback):
+    """When the ego, driving west on ``lane`` (-50_3), is ``before_m`` short of ``change_x`` (where
+    its plan starts to change into -50_2; negative: past it), a car appears on -50_2 ``behind_m`` behind it at 13 m/s;
+    records how far the ego's box reaches over lane -50_3's edge toward -50_2 while that car is
+    still behind it."""
+
+    def __init__(self, lane, change_x: float, before_m: float, behind_m: float):
+        shape = lane.shape[::-1]  # westward: x ascending for np.interp
+        self.edge_y = lambda x: float(np.interp(x, shape[:, 0], shape[:, 1])) + 0.5 * lane.width_m
+        self.change_x, self.before_m, self.behind_m = change_x, before_m, behind_m
+        self.spawned, self.over_m = False, []
+
+    def on_step(self, step) -> None:
+        v, ego = libsumo.vehicle, step.snapshot.ego
+        if not self.spawned and ego.lane_id == "-50_3" and ego.x <= self.change_x + self.before_m:
+            libsumo.route.add("closer_route", ["-50", "54"])
+            v.add("closer", "closer_route", departLane="2", departPos=str(ego.lane_pos - self.behind_m),
+                  departSpeed="13")
+            self.spawned = True
+        elif self.spawned and "closer" in v.getIDList() and v.getPosition("closer")[0] > ego.x + 0.5 * ego.length:
+            corners = box_corners((ego.x, ego.y), ego.yaw, ego.length, ego.width)[0]
+            self.over_m.append(float(corners[:, 1].max()) - self.edge_y(ego.x))
+
+
+def test_the_expert_waiting_to_change_lanes_keeps_to_its_own_lane(empty_town06):
+    """Just past the start of a change, before its box has reached over its lane's edge, a car
+    closes in on the target lane from behind: the expert brakes and waits inside its own lane (it used to go on steering along the plan's shift
+    while braking and stand across the lane edge, where SUMO's car, passing, cut back into it:
+    Town05 route 20), then changes behind the car."""
+    folder, world = empty_town06
+    keypoints = [(478.0, 423.1, 0.0), (420.5, 426.5, 0.0), (387.5, 426.4, 0.0)]  # -50_3 -> -50_2, westward
+    write_routes(folder / "Town06.routes.xml", [RouteSpec("0", "Town06", np.array(keypoints, float), "")])
+    plan = plan_route(world, load_scenario(folder / "Town06.sumocfg").read_routes()[0])
+    start = int(np.flatnonzero(np.isin(plan.options, (RoadOption.CHANGELANELEFT, RoadOption.CHANGELANERIGHT)))[0])
+    closer = _LateCloser(world.lanes["-50_3"], float(plan.xyz[start, 0]), before_m=-1.0, behind_m=12.0)
+    record, _ = _drive_town06(folder, world, keypoints, (closer,))
+    assert record.status == "Completed" and closer.spawned and len(closer.over_m) > 10
+    assert not [e for e in record.events if e.type == EventType.COLLISION_VEHICLE]
+    assert max(closer.over_m) < 0.0, max(closer.over_m)  # the box stayed inside -50_3 while the car was behind
 
 
 class _RedLight(Callback):

@@ -201,8 +201,8 @@ class ExpertAgent(Agent):
         if snap.tick % cfg.hazard_period_ticks == 0 or self._hazard_v is None:
             self._hazard_v = self._actor_speed(snap, s_ego, s_front, v)
         limits.append(self._hazard_v)
-        yield_v, wait_for = min(self._yield_speed(snap, s_front, v), self._lane_change_speed(snap, s_ego, s_front, v),
-                                key=lambda t: t[0])
+        change_v, change_key = self._lane_change_speed(snap, s_ego, s_front, v)
+        yield_v, wait_for = min(self._yield_speed(snap, s_front, v), (change_v, change_key), key=lambda t: t[0])
         self._wait_time = self._wait_time + snap.step_length_s if (v < 0.1 and yield_v < 0.1) else 0.0
         if self._wait_time >= cfg.deadlock_after_s:  # give up waiting here; the hazard check still guards
             self._given_up.add(wait_for)
@@ -210,7 +210,11 @@ class ExpertAgent(Agent):
         limits.append(yield_v)
         target = max(0.0, min(limits))
         self.flags = self._flags(limits, target, v)
-        steer = self._tracker.steer((ego.x, ego.y), ego.yaw, v)
+        if change_v < math.inf:  # waiting for a gap to change lanes: keep to the lane the plan leaves
+            x, y, c, sn, _, _ = self._change_geom[change_key[1]]
+            steer = self._tracker.steer_along_line((ego.x, ego.y), ego.yaw, v, x, y, c, sn)
+        else:
+            steer = self._tracker.steer((ego.x, ego.y), ego.yaw, v)
         return self._longitudinal(target, v, steer)
 
     def _flags(self, limits: list[float], target: float, v: float) -> ExpertFlags:
@@ -332,7 +336,9 @@ class ExpertAgent(Agent):
         or closes in on it from behind there within ``lane_change_gap_s``; once begun (the ego's
         box over its own lane's edge), a change is driven through (stopping half-way would block
         both lanes).  Until then the ego may be past the change's start (it slowed there for
-        something else): it then holds where it is, still in its own lane."""
+        something else): it then holds where it is, still in its own lane.  While it waits it
+        steers along the lane it would leave (``run_step``), not along the plan's shift into the
+        target lane, which would carry it across the lane edge as it brakes."""
         j = bisect.bisect_right(self._change_s, s_ego)  # the next change whose start is ahead of the centre
         if j > 0 and s_ego < self._changes[j - 1][1] and not self._change_begun(snap.ego, j - 1):
             j -= 1  # the centre is past its start, the box still in its own lane

@@ -103,13 +103,32 @@ class PathTracker:
         Pure pursuit at the rear axle, where the kinematic bicycle has no side slip, so a
         look-ahead point on a circular path is reached exactly on that circle.
         """
-        cfg, spec = self.config, self.spec
-        half = 0.5 * spec.wheelbase_m
-        c, s = math.cos(yaw), math.sin(yaw)
-        rx, ry = float(xy[0]) - half * c, float(xy[1]) - half * s
+        rx, ry, c, s = self._rear_axle(xy, yaw)
         s_rear, _ = self._nearest(rx, ry, self.index)
-        look = min(max(cfg.lookahead_min_m, cfg.lookahead_s * speed_mps), cfg.lookahead_max_m)
-        px, py, _ = self._pose_at(s_rear + look)
+        px, py, _ = self._pose_at(s_rear + self._lookahead_m(speed_mps))
+        return self._pursue(rx, ry, c, s, px, py)
+
+    def steer_along_line(self, xy, yaw: float, speed_mps: float, x0: float, y0: float, cx: float,
+                         cy: float) -> float:
+        """CARLA steer to follow the straight line through (x0, y0) along the unit vector (cx, cy)
+        instead of the path (the pursuit law of :meth:`steer`): e.g. to keep to a lane the path
+        leaves."""
+        rx, ry, c, s = self._rear_axle(xy, yaw)
+        t = (rx - x0) * cx + (ry - y0) * cy + self._lookahead_m(speed_mps)
+        return self._pursue(rx, ry, c, s, x0 + t * cx, y0 + t * cy)
+
+    def _rear_axle(self, xy, yaw: float) -> tuple[float, float, float, float]:
+        half = 0.5 * self.spec.wheelbase_m
+        c, s = math.cos(yaw), math.sin(yaw)
+        return float(xy[0]) - half * c, float(xy[1]) - half * s, c, s
+
+    def _lookahead_m(self, speed_mps: float) -> float:
+        cfg = self.config
+        return min(max(cfg.lookahead_min_m, cfg.lookahead_s * speed_mps), cfg.lookahead_max_m)
+
+    def _pursue(self, rx: float, ry: float, c: float, s: float, px: float, py: float) -> float:
+        """Pure-pursuit steer from the rear axle (rx, ry), heading (c, s), to the point (px, py)."""
+        spec = self.spec
         dx, dy = px - rx, py - ry
         x, y = dx * c + dy * s, -dx * s + dy * c  # look-ahead point in the rear-axle frame
         d2 = x * x + y * y
