@@ -137,3 +137,30 @@ def test_sumo_never_teleports_the_ego_standing_longer_than_the_teleport_time(lan
             session.step()
         snap = session.snapshot(tick, ego, Control())  # raises once the ego has left the simulation
     assert snap.ego.lane_id == "WE_1" and snap.ego.xy == pytest.approx([ego.x, ego.y])
+
+
+MINOR = """<vType id="car" vClass="passenger" length="4.5"/>
+<vehicle id="minor" type="car" depart="0" departPos="20" departSpeed="8"><route edges="SC CN"/></vehicle>"""
+
+
+def test_a_car_on_the_minor_road_waits_for_the_ego_after_sumo_replaced_its_route(net_dir, tmp_path):
+    """moveToXY replaces the ego's SUMO route with the two edges of any connection it maps the ego
+    onto; with no edge ahead the ego approaches no junction link, and cars on minor roads pull out
+    in front of it. The session gives the ego its plan back, so the minor road yields again."""
+    net = nets.build_cross(net_dir, junction_type="priority", name="priocross")  # W-E has priority
+    cfg = nets.write_scenario(tmp_path, "minor", net, {"0": [(-120, -4.8, 0), (120, -4.8, 0)]}, MINOR)
+    spec = EgoVehicleSpec()
+    with ego_on_route(load_scenario(cfg), spec) as (session, ego):
+        session.api.vehicle.setRoute("ego", ["WC"])  # what moveToXY leaves: no edge past the junction
+        minor_y_as_ego_crosses = None
+        for tick in range(int(20 / 0.05)):
+            snap = session.snapshot(tick, ego, Control())
+            if abs(snap.ego.x) < 2.0 and minor_y_as_ego_crosses is None:
+                minor_y_as_ego_crosses = snap.actors.xy[snap.actors.ids.index("minor"), 1]
+            ctl = Control(throttle=0.6) if ego.speed_mps < 10.0 else Control(throttle=0.2)
+            ego = step_bicycle(ego, ctl, spec, 0.05)
+            session.apply_ego(ego)
+            session.step()
+        assert session.api.vehicle.getRoute("ego")[-1] == "CE"
+    # the junction's box spans about y = -8 .. 8: the minor car still stands before it
+    assert minor_y_as_ego_crosses is not None and minor_y_as_ego_crosses < -9.0

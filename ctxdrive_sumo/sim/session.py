@@ -132,6 +132,17 @@ class _InProcess:
         v.setSpeedMode(vid, 0)
         v.setLaneChangeMode(vid, 0)
 
+    def ego_route_id(self) -> str:
+        return self.api.vehicle.getRouteID(self._ego)
+
+    def set_ego_route(self, edges) -> bool:
+        """Give the ego the route ``edges`` (the first its current edge); False where SUMO refuses."""
+        try:
+            self.api.vehicle.setRoute(self._ego, list(edges))
+        except self.api.TraCIException:
+            return False
+        return True
+
     def subscribe_context(self, radius: float) -> None:
         v, C, vid = self.api.vehicle, self.C, self._ego
         v.subscribeContext(vid, C.CMD_GET_VEHICLE_VARIABLE, radius, [
@@ -245,6 +256,24 @@ class PlanLanes:
         edge, index = self._lanes[i]
         return edge, int(index)
 
+    @property
+    def index(self) -> int:
+        """The plan point last matched to the ego's front."""
+        return self._i
+
+
+def _edge_index_per_point(plan: RoutePlan) -> list[int]:
+    """Per plan point, the index in ``plan.edges`` of the normal edge it lies on (for a point inside
+    a junction, of the edge before it); plan.edges lists the edges of the lanes in order."""
+    out, k = [], 0
+    for lane in plan.lane_ids:
+        edge = lane.rsplit("_", 1)[0]
+        if not edge.startswith(":") and edge != plan.edges[k] and k + 1 < len(plan.edges) \
+                and edge == plan.edges[k + 1]:
+            k += 1
+        out.append(k)
+    return out
+
 
 class SumoSession:
     """One SUMO simulation for one route.  Use as a context manager; ``close`` is idempotent.
@@ -328,6 +357,7 @@ class SumoSession:
         engine.add_route(EGO_ROUTE, plan.edges)
         self._light_stops = engine.light_stops()
         self._plan_lanes = PlanLanes(plan)
+        self._plan_edges, self._edge_at = plan.edges, _edge_index_per_point(plan)
         x, y, _ = plan.xyz[0]
         self._clear_start(float(x), float(y), float(plan.yaw[0]), plan.lane_ids[0].rsplit("_", 1)[0])
         engine.add_ego(EGO_ID, EGO_ROUTE, EGO_TYPE, plan.lane_ids[0].rsplit("_", 1)[1])
@@ -335,7 +365,27 @@ class SumoSession:
         self.apply_ego(state)
         # the ego's own z and lane come from its entry in its vehicle context (see snapshot)
         engine.subscribe_context(self.config.context_radius_m)
+        self._route_id = engine.ego_route_id()
         return state
+
+    def _keep_route(self, lane_id: str) -> None:
+        """Give the ego back the rest of its plan as its SUMO route where SUMO replaced it.
+
+        ``moveToXY(keepRoute=2)`` replaces a vehicle's route when it maps it to a lane off the route
+        (on CARLA-like geometry, or cutting a junction's corner, another connection's internal lane),
+        with that connection's two edges.  A vehicle with no edges ahead approaches no junction
+        link, so the background traffic stops yielding to it at every junction that follows: cars
+        from minor roads pull out in front of it (SUMO's #6140).  Once the ego is back on an edge of
+        its plan, the route is the plan from there on."""
+        route_id = self._engine.ego_route_id()
+        if route_id == self._route_id or not lane_id or lane_id.startswith(":"):
+            return  # unchanged, or inside a junction / off the network: mended once on an edge
+        edge = lane_id.rsplit("_", 1)[0]
+        edges, k = self._plan_edges, self._edge_at[self._plan_lanes.index]
+        near = [j for j in (k, k + 1, k - 1) if 0 <= j < len(edges) and edges[j] == edge]
+        if near and self._engine.set_ego_route(edges[near[0]:]):
+            route_id = self._engine.ego_route_id()
+        self._route_id = route_id  # an edge off the plan: SUMO's route stands until the ego is back
 
     def _clear_start(self, x: float, y: float, yaw: float, edge: str) -> None:
         """Remove the background vehicles that would touch the ego at its start (centre x, y, heading
@@ -395,6 +445,8 @@ class SumoSession:
         if own is None:
             raise SimulationError("the ego vehicle left the SUMO simulation")
         z, lane_id, lane_pos = own
+        if self._plan_lanes is not None:
+            self._keep_route(lane_id)
         ego_state = EgoState(
             x=ego.x, y=ego.y, z=float(z), yaw=ego.yaw, speed_mps=ego.speed_mps, accel_mps2=ego.accel_mps2,
             steer_rad=ego.steer_rad, length=spec.length_m, width=spec.width_m, height=spec.height_m,
