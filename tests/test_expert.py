@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from ctxdrive_sumo.agents.expert import ExpertAgent
+from ctxdrive_sumo.agents.expert import ExpertAgent, ExpertConfig
 from ctxdrive_sumo.hooks import Callback, RunInfo
 from ctxdrive_sumo.monitor import Monitor, protocol_config
 from ctxdrive_sumo.routes import plan_route
@@ -117,3 +117,40 @@ def test_completes_routes_in_traffic_without_infractions(junction, tmp_path):
     for rec in records:
         assert rec.status == "Completed", (rec.route_id, rec.status, rec.events)
         assert rec.events == (), (rec.route_id, [e.message for e in rec.events])
+
+
+class Closest(Callback):
+    """The closest the ego's centre came to one actor's, and when."""
+
+    def __init__(self, actor: str):
+        self.actor, self.gap, self.t = actor, float("inf"), None
+
+    def on_step(self, step):
+        a = step.snapshot.actors
+        if self.actor in a.ids:
+            gap = float(np.hypot(*(a.xy[a.ids.index(self.actor)] - step.snapshot.ego.xy)))
+            if gap < self.gap:
+                self.gap, self.t = gap, step.snapshot.time_s
+
+
+def test_a_car_turning_across_the_ego_is_forecast_along_its_turn(cross_net, tmp_path):
+    """An oncoming car turns left across the ego's way without yielding (SUMO's junction model
+    ignoring its foes); both have green. Forecast on its circle, it holds the ego back sooner than
+    the straight forecast of its heading does (``max_forecast_turn_rad=0``)."""
+    rude = """<vType id="car" vClass="passenger" length="4.5" jmIgnoreFoeProb="1" jmIgnoreFoeSpeed="50"/>
+<vehicle id="turner" type="car" depart="7" departLane="best" departSpeed="max"><route edges="EC CS"/></vehicle>"""
+    cfg = nets.write_scenario(tmp_path, "turn", cross_net, EAST, rude,
+                              additional=tls_program(cross_net, [(300, "G")]))
+    scenario = load_scenario(cfg)
+    world = load_world(scenario.net_path, scenario.additional_files)
+    plans = [plan_route(world, s) for s in scenario.read_routes()]
+    run = RunInfo(scenario.name, cfg, cfg.parent, "expert", 0, "leaderboard-1.0", ("east",), 1)
+    gaps = {}
+    for cap in (0.0, ExpertConfig().max_forecast_turn_rad):
+        closest = Closest("turner")
+        rec = run_routes(run, scenario, world, plans, ExpertAgent(ExpertConfig(max_forecast_turn_rad=cap)),
+                         lambda w, p: Monitor(w, p, protocol_config("leaderboard-1.0"), 0.05), None, [closest],
+                         EpisodeConfig())[0]
+        assert rec.status == "Completed" and rec.events == ()
+        gaps[cap] = closest.gap
+    assert gaps[ExpertConfig().max_forecast_turn_rad] > gaps[0.0] + 1.0  # 6.4 m against 4.9 m

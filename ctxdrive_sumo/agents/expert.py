@@ -15,9 +15,10 @@ careful human:
   (SUMO's junction <request> bits; at traffic lights: while the ego's link is a minor
   green 'g' and the foe's link may go) — privileged knowledge, since SUMO traffic may not
   see an externally moved ego coming;
-* vehicles and pedestrians: forecasts every nearby actor at constant velocity over
-  ``hazard_horizon_s`` and brakes before the point where a forecast box would enter the
-  ego's swept corridor along the route; follows a leader with a kinematic gap law. A vehicle
+* vehicles and pedestrians: forecasts every nearby actor over ``hazard_horizon_s`` (at
+  constant velocity; a vehicle turning across or against the ego's way on its circle) and
+  brakes before the point where a forecast box would enter the ego's swept corridor along
+  the route; follows a leader with a kinematic gap law. A vehicle
   coming from behind (its front behind the ego's rear, heading the ego's way) in the ego's
   path, or in the target lane while the ego changes lanes, is left to brake itself: braking
   for it never avoids it, and stopping half-way through a change blocks both lanes;
@@ -49,6 +50,7 @@ from ctxdrive_sumo.sim.snapshot import ActorKind, WorldSnapshot
 _RED = frozenset("rRu")
 _YELLOW = frozenset("yY")
 _PEDESTRIAN = int(ActorKind.PEDESTRIAN)  # a plain int: comparing numpy scalars with an IntEnum is slow
+_COS_45 = math.cos(math.pi / 4)
 
 
 @dataclass(frozen=True)
@@ -75,6 +77,7 @@ class ExpertConfig:
     stop_sign_wait_s: float = 1.0  # standstill at a stop sign before proceeding
     preview_s: float = 0.5  # speed limits are met where the ego will be this much later
     hazard_period_ticks: int = 2  # forecast actors every this many ticks (10 Hz), reuse in between
+    max_forecast_turn_rad: float = math.pi / 2  # a turning vehicle's forecast turns at most this far
     spec: EgoVehicleSpec = field(default_factory=EgoVehicleSpec)
     pursuit: PursuitConfig = field(default_factory=PursuitConfig)
 
@@ -125,6 +128,7 @@ class ExpertAgent(Agent):
         self._v_now = 0.0
         self._hazard_v: float | None = None
         self._hazard_ped = False  # whether a pedestrian set _hazard_v
+        self._yaw_seen: tuple[int, dict[str, float]] = (-1, {})  # (tick, vehicle id -> yaw) of the last forecast
         self.flags = ExpertFlags()  # of the last run_step
 
     # -- route set-up ---------------------------------------------------------------------
@@ -163,6 +167,7 @@ class ExpertAgent(Agent):
         self._yaw_list = np.unwrap(plan.yaw).tolist()
         self._hazard_v: float | None = None
         self._hazard_ped = False
+        self._yaw_seen = (-1, {})
         self.flags = ExpertFlags()
         self._stop_timer = 0.0
         self._wait_time = 0.0
@@ -386,10 +391,45 @@ class ExpertAgent(Agent):
         reach = 0.5 * ego.width * abs(math.cos(rel)) + 0.5 * ego.length * abs(math.sin(rel))
         return toward + reach > half
 
+    def _turn_rates(self, snap: WorldSnapshot) -> list[float]:
+        """Each actor's yaw rate (rad/s) since the last forecast, 0 for pedestrians, for actors not seen
+        then, and below 0.05 rad/s (a vehicle keeping its lane); at most 1 rad/s."""
+        actors, (tick0, seen) = snap.actors, self._yaw_seen
+        now = {aid: box[2] for aid, box in zip(actors.ids, actors.boxes) if box[9] != _PEDESTRIAN}
+        self._yaw_seen = (snap.tick, now)
+        dt = (snap.tick - tick0) * snap.step_length_s
+        if not seen or not 0 < dt <= 2 * self.config.hazard_period_ticks * snap.step_length_s:
+            return [0.0] * len(actors)
+        rates = []
+        for aid in actors.ids:
+            w = 0.0
+            if aid in now and aid in seen:
+                w = math.remainder(now[aid] - seen[aid], math.tau) / dt
+                w = 0.0 if abs(w) < 0.05 else max(-1.0, min(1.0, w))
+            rates.append(w)
+        return rates
+
+    def _forecast(self, x: float, y: float, yaw: float, speed: float, w: float, t: float) -> tuple[float, float, float]:
+        """Where an actor at (x, y, yaw) moving at ``speed`` and turning at ``w`` rad/s is after ``t`` s:
+        (x, y, yaw) on a circle until it has turned ``max_forecast_turn_rad``, straight on after that."""
+        if w == 0.0:
+            return x + speed * t * math.cos(yaw), y + speed * t * math.sin(yaw), yaw
+        cap = self.config.max_forecast_turn_rad
+        turn = max(-cap, min(cap, w * t))
+        r = speed / w
+        yaw1 = yaw + turn
+        x1, y1 = x + r * (math.sin(yaw1) - math.sin(yaw)), y - r * (math.cos(yaw1) - math.cos(yaw))
+        rest = speed * (t - turn / w)  # after the turn's end
+        return x1 + rest * math.cos(yaw1), y1 + rest * math.sin(yaw1), yaw1
+
     def _actor_speed(self, snap: WorldSnapshot, s_ego: float, s_front: float, v: float) -> float:
-        """Speed limit from actors forecast into the ego's corridor along the route."""
+        """Speed limit from actors forecast into the ego's corridor along the route: pedestrians and
+        vehicles that keep their heading at constant velocity; a turning vehicle (a yaw rate since the
+        last forecast) that crosses or meets the ego's way (heading over 45 degrees off the ego's) on
+        its circle, up to a quarter turn."""
         cfg, actors, ego = self.config, snap.actors, snap.ego
         self._hazard_ped = False
+        rates = self._turn_rates(snap)
         if len(actors) == 0:
             return math.inf
         reach = max(25.0, v * cfg.hazard_horizon_s + v * v / (2 * cfg.comfort_decel_mps2) + 10.0)
@@ -406,7 +446,7 @@ class ExpertAgent(Agent):
         ex, ey = math.cos(ego.yaw), math.sin(ego.yaw)
         rear, changing = -0.5 * ego.length, self._changing[i0]
         limit = ped_s = math.inf  # ped_s: nearest pedestrian (forecast) near the corridor ahead
-        for x, y, yaw, length, width, _, _, radius, speed, kind in actors.boxes:
+        for (x, y, yaw, length, width, _, _, radius, speed, kind), w in zip(actors.boxes, rates):
             if not (x_lo < x < x_hi and y_lo < y < y_hi):
                 continue
             is_ped = kind == _PEDESTRIAN
@@ -415,17 +455,23 @@ class ExpertAgent(Agent):
                 lateral = abs((y - ego.y) * ex - (x - ego.x) * ey)
                 if changing or lateral < half_ego + 0.5 * width + cfg.lateral_margin_m:
                     continue  # coming from behind in the ego's path or its target lane: it must brake
+            if w and hx * ex + hy * ey > _COS_45:
+                w = 0.0  # going the ego's way: a turn beside the ego is forecast straight (braking for a
+                # vehicle that converges alongside never avoids it)
             poly = poly or Polyline(xs, ys, self._s_list[i0:i1:step])
-            # exact skip: no forecast point (all within half the travel of its midpoint) comes near the corridor
+            # exact skip: no forecast point (all within half the path's length of its midpoint, the path
+            # being straight or an arc and a straight) comes near the corridor
             travel = speed * horizon
             near_m = half_ego + max(radius + cfg.lateral_margin_m, cfg.pedestrian_caution_m if is_ped else 0.0)
-            if poly.distance_lower_bound(x + 0.5 * travel * hx, y + 0.5 * travel * hy) - 0.5 * travel > near_m + 1e-6:
+            mx, my, _ = self._forecast(x, y, yaw, speed, w, 0.5 * horizon)
+            if poly.distance_lower_bound(mx, my) - 0.5 * travel > near_m + 1e-6:
                 continue
             half_len, half_wid, decided = 0.5 * length, 0.5 * width, False
             for k in range(n_times):
                 t = k * cfg.hazard_step_s
-                s, dist, _ = poly.project(x + speed * t * hx, y + speed * t * hy)
-                rel = yaw - _interp(s, self._s_list, self._yaw_list)
+                fx, fy, f_yaw = self._forecast(x, y, yaw, speed, w, t)
+                s, dist, _ = poly.project(fx, fy)
+                rel = f_yaw - _interp(s, self._s_list, self._yaw_list)
                 if is_ped and dist < half_ego + cfg.pedestrian_caution_m and s > s_front - 1.0:
                     ped_s = min(ped_s, s)
                 c, sn = abs(math.cos(rel)), abs(math.sin(rel))
