@@ -383,9 +383,11 @@ class SumoSession:
         edge = lane_id.rsplit("_", 1)[0]
         edges, k = self._plan_edges, self._edge_at[self._plan_lanes.index]
         near = [j for j in (k, k + 1, k - 1) if 0 <= j < len(edges) and edges[j] == edge]
-        if near and self._engine.set_ego_route(edges[near[0]:]):
+        if not near:
+            return  # an edge off the plan: looked at again next tick, until the ego is back on it
+        if self._engine.set_ego_route(edges[near[0]:]):
             route_id = self._engine.ego_route_id()
-        self._route_id = route_id  # an edge off the plan: SUMO's route stands until the ego is back
+        self._route_id = route_id  # (where SUMO refused, its route stands: no retry every tick)
 
     def _clear_start(self, x: float, y: float, yaw: float, edge: str) -> None:
         """Remove the background vehicles that would touch the ego at its start (centre x, y, heading
