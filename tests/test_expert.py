@@ -120,17 +120,15 @@ def test_completes_routes_in_traffic_without_infractions(junction, tmp_path):
 
 
 class Closest(Callback):
-    """The closest the ego's centre came to one actor's, and when."""
+    """The closest the ego's centre came to one actor's centre (m)."""
 
     def __init__(self, actor: str):
-        self.actor, self.gap, self.t = actor, float("inf"), None
+        self.actor, self.gap = actor, float("inf")
 
     def on_step(self, step):
         a = step.snapshot.actors
         if self.actor in a.ids:
-            gap = float(np.hypot(*(a.xy[a.ids.index(self.actor)] - step.snapshot.ego.xy)))
-            if gap < self.gap:
-                self.gap, self.t = gap, step.snapshot.time_s
+            self.gap = min(self.gap, float(np.hypot(*(a.xy[a.ids.index(self.actor)] - step.snapshot.ego.xy))))
 
 
 def test_a_car_turning_across_the_ego_is_forecast_along_its_turn(cross_net, tmp_path):
